@@ -1,0 +1,300 @@
+"""Environments: where the robot starts, where it goes, and what it must avoid.
+
+An environment is read from a YAML file (see ``environments/A.yaml``) and
+validated field by field; every problem is reported as a :class:`ConfigError`
+whose message names the file and the field.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import yaml
+
+from .resources import data_path
+
+
+class ConfigError(ValueError):
+    """An input file or value is wrong; the message says where and why."""
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    type: str
+    position: tuple[float, float]
+    margin: float
+
+    def clearance(self, positions: np.ndarray) -> np.ndarray:
+        """Distance from each position (..., 2) to the margin circle (negative inside)."""
+        return np.linalg.norm(np.asarray(positions) - self.position, axis=-1) - self.margin
+
+    def h(self, positions: np.ndarray) -> np.ndarray:
+        """The barrier function h_j = ||p - p_j||^2 - R_j^2."""
+        d = np.asarray(positions) - self.position
+        return np.sum(d * d, axis=-1) - self.margin**2
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    dt: float = 0.2
+    horizon: int = 8
+    Q: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0)
+    R: tuple[float, ...] = (1.0, 1.0)
+    P: tuple[float, ...] = (100.0, 100.0, 100.0, 100.0)
+    u_max: float = 1.0
+    max_steps: int = 50
+    goal_tolerance: float = 0.5
+
+
+@dataclass(frozen=True)
+class Environment:
+    name: str
+    start: tuple[float, float, float, float]
+    goal: tuple[float, float]
+    obstacles: tuple[Obstacle, ...]
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    gamma0: Mapping[str, float] = field(default_factory=dict)
+    update_constant: Mapping[str, float] = field(default_factory=dict)
+    source: str = "<memory>"
+
+    @property
+    def types(self) -> tuple[str, ...]:
+        """Obstacle types in order of first appearance: the layout of theta."""
+        return tuple(dict.fromkeys(o.type for o in self.obstacles))
+
+    @property
+    def x_goal(self) -> np.ndarray:
+        return np.array([self.goal[0], self.goal[1], 0.0, 0.0])
+
+    def gamma_vector(self, gamma: Mapping[str, float]) -> np.ndarray:
+        """Per-obstacle barrier rate gamma_{m(j)} from a per-type mapping."""
+        return np.array([float(gamma[o.type]) for o in self.obstacles])
+
+
+DEFAULT_GAMMA = 0.4
+DEFAULT_UPDATE_CONSTANT = 2.0
+_TOP_KEYS = {"name", "start", "goal", "obstacles", "controller", "personalization"}
+_REQUIRED = ("start", "goal", "obstacles")
+_OBSTACLE_KEYS = {"type", "position", "margin"}
+_PERSONALIZATION_KEYS = {"gamma0", "update_constant"}
+
+
+def shipped_environments() -> dict[str, Path]:
+    """The environment files that come with ChatMPC, by name (A, B, ...)."""
+    folder = data_path("environments")
+    return {p.stem: p for p in sorted(folder.glob("*.yaml"))}
+
+
+def resolve_environment(name_or_path: str | Path) -> Path:
+    """Map ``A`` to the shipped ``environments/A.yaml``; anything else is a path."""
+    text = str(name_or_path)
+    shipped = shipped_environments()
+    if text in shipped and not Path(text).exists():
+        return shipped[text]
+    path = Path(text).expanduser()
+    if not path.exists():
+        names = ", ".join(shipped) or "none"
+        raise ConfigError(f"{text}: no such environment file (shipped environments: {names})")
+    if path.is_dir():
+        raise ConfigError(f"{text}: is a folder, not an environment file")
+    return path
+
+
+def load_environment(name_or_path: str | Path) -> Environment:
+    """Read and validate an environment file; raise ConfigError naming file and field."""
+    path = resolve_environment(name_or_path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a UTF-8 text file") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or "invalid syntax"
+        raise ConfigError(f"{path}: malformed YAML{where}: {problem}") from None
+    return parse_environment(data, source=str(path), default_name=path.stem)
+
+
+def parse_environment(data: Any, source: str = "<memory>", default_name: str = "env") -> Environment:
+    """Validate an already-parsed mapping (as from YAML) into an Environment."""
+    v = _Validator(source)
+    if not isinstance(data, dict):
+        v.fail("", f"must be a mapping with keys {', '.join(_REQUIRED)}; got {_kind(data)}")
+    v.keys("", data, _TOP_KEYS, _REQUIRED)
+
+    name = data.get("name", default_name)
+    if not isinstance(name, (str, int, float)) or isinstance(name, bool) or not str(name).strip():
+        v.fail("name", "must be a non-empty string")
+    start = v.vector("start", data["start"], 4)
+    goal = v.vector("goal", data["goal"], 2)
+
+    raw_obstacles = data["obstacles"]
+    if not isinstance(raw_obstacles, list) or not raw_obstacles:
+        v.fail("obstacles", f"must be a non-empty list of obstacles; got {_kind(raw_obstacles)}")
+    obstacles = []
+    for j, raw in enumerate(raw_obstacles):
+        where = f"obstacles[{j}]"
+        if not isinstance(raw, dict):
+            v.fail(where, f"must be a mapping with keys type, position, margin; got {_kind(raw)}")
+        v.keys(where, raw, _OBSTACLE_KEYS, ("type", "position"))
+        otype = raw["type"]
+        if not isinstance(otype, str) or not otype.strip():
+            v.fail(f"{where}.type", f"must be a non-empty word such as vase or toy; got {_kind(otype)}")
+        position = v.vector(f"{where}.position", raw["position"], 2)
+        margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True)
+        obstacles.append(Obstacle(" ".join(otype.split()), (position[0], position[1]), margin))
+
+    controller = _controller(v, data.get("controller"))
+    types = tuple(dict.fromkeys(o.type for o in obstacles))
+    gamma0, update_constant = _personalization(v, data.get("personalization"), types)
+
+    for j, obstacle in enumerate(obstacles):
+        clearance = math.dist(start[:2], obstacle.position) - obstacle.margin
+        if clearance <= 0:
+            v.fail(
+                "start",
+                f"position ({start[0]:g}, {start[1]:g}) lies inside the margin of obstacles[{j}] "
+                f"({obstacle.type} at ({obstacle.position[0]:g}, {obstacle.position[1]:g}), "
+                f"margin {obstacle.margin:g})",
+            )
+    return Environment(
+        name=str(name).strip(),
+        start=tuple(start),
+        goal=tuple(goal),
+        obstacles=tuple(obstacles),
+        controller=controller,
+        gamma0=gamma0,
+        update_constant=update_constant,
+        source=source,
+    )
+
+
+def _controller(v: "_Validator", raw: Any) -> ControllerConfig:
+    if raw is None:
+        return ControllerConfig()
+    if not isinstance(raw, dict):
+        v.fail("controller", f"must be a mapping; got {_kind(raw)}")
+    defaults = ControllerConfig()
+    v.keys("controller", raw, set(defaults.__dataclass_fields__), ())
+    values = {}
+    for key, default in defaults.__dict__.items():
+        where = f"controller.{key}"
+        if key not in raw:
+            values[key] = default
+        elif key in ("Q", "R", "P"):
+            vec = v.vector(where, raw[key], len(default))
+            if any(x < 0 for x in vec):
+                v.fail(where, "weights must be non-negative")
+            if key == "R" and any(x <= 0 for x in vec):
+                v.fail(where, "input weights must be positive")
+            values[key] = tuple(vec)
+        elif key in ("horizon", "max_steps"):
+            values[key] = v.integer(where, raw[key], minimum=1)
+        else:
+            values[key] = v.number(where, raw[key], positive=True)
+    return ControllerConfig(**values)
+
+
+def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
+    raw = {} if raw is None else raw
+    if not isinstance(raw, dict):
+        v.fail("personalization", f"must be a mapping; got {_kind(raw)}")
+    v.keys("personalization", raw, _PERSONALIZATION_KEYS, ())
+
+    def per_type(key: str, default: float, check) -> dict[str, float]:
+        where = f"personalization.{key}"
+        value = raw.get(key, default)
+        if isinstance(value, dict):
+            unknown = [k for k in value if k not in types]
+            if unknown:
+                v.fail(f"{where}.{unknown[0]}", f"no obstacle of this type; types are {', '.join(types)}")
+            out = {}
+            for t in types:
+                out[t] = check(f"{where}.{t}", value.get(t, default))
+            return out
+        number = check(where, value)
+        return {t: number for t in types}
+
+    def gamma_check(where, value):
+        g = v.number(where, value, positive=True)
+        if g > 1:
+            v.fail(where, f"gamma must lie in (0, 1]; got {g:g}")
+        return g
+
+    def d_check(where, value):
+        return v.number(where, value, positive=True)
+
+    return per_type("gamma0", DEFAULT_GAMMA, gamma_check), per_type(
+        "update_constant", DEFAULT_UPDATE_CONSTANT, d_check
+    )
+
+
+class _Validator:
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, where: str, what: str):
+        field_part = f"field '{where}': " if where else ""
+        raise ConfigError(f"{self.source}: {field_part}{what}")
+
+    def keys(self, where: str, data: dict, allowed: set, required: tuple):
+        for key in data:
+            if key not in allowed:
+                inside = f" in {where}" if where else ""
+                self.fail(
+                    f"{where}.{key}" if where else str(key),
+                    f"unknown key{inside}; expected one of {', '.join(sorted(allowed))}",
+                )
+        for key in required:
+            if key not in data:
+                self.fail(f"{where}.{key}" if where else key, "is missing")
+
+    def number(self, where: str, value: Any, positive: bool = False) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.fail(where, f"must be a number; got {_kind(value)}")
+        value = float(value)
+        if not math.isfinite(value):
+            self.fail(where, f"must be finite; got {value}")
+        if positive and value <= 0:
+            self.fail(where, f"must be positive; got {value:g}")
+        return value
+
+    def integer(self, where: str, value: Any, minimum: int) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            if isinstance(value, float) and value.is_integer():
+                value = int(value)
+            else:
+                self.fail(where, f"must be a whole number; got {_kind(value)}")
+        if value < minimum:
+            self.fail(where, f"must be at least {minimum}; got {value}")
+        return value
+
+    def vector(self, where: str, value: Any, length: int) -> list[float]:
+        if not isinstance(value, (list, tuple)):
+            self.fail(where, f"must be a list of {length} numbers; got {_kind(value)}")
+        if len(value) != length:
+            self.fail(where, f"must have {length} numbers; got {len(value)}")
+        return [self.number(f"{where}[{i}]", x) for i, x in enumerate(value)]
+
+
+def _kind(value: Any) -> str:
+    if value is None:
+        return "nothing"
+    if isinstance(value, bool):
+        return f"{value!r} (a boolean)"
+    if isinstance(value, str):
+        shown = value if len(value) <= 30 else value[:27] + "..."
+        return f"{shown!r} (text)"
+    if isinstance(value, (list, tuple)):
+        return f"a list of {len(value)}"
+    if isinstance(value, dict):
+        return "a mapping"
+    return repr(value)
