@@ -310,6 +310,7 @@ def run_reference_episode(env, gamma: dict, controller: ReferenceController | No
         "step_seconds": np.array(seconds),
         "solver_iterations": np.array(iters),
         "solver_failures": int(sum(failed)),
+        "failed_steps": np.array(failed, dtype=bool),
         "solver_retries": int(sum(retries)),
         "penalty_steps": int(sum(soft)),
         "cost": closed_loop_cost(env, states, inputs),
