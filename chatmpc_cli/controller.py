@@ -1,0 +1,355 @@
+"""The controller C_theta: MPC with discrete-time control barrier functions (MPC-CBF).
+
+At each step the controller solves, from the measured state x(k),
+
+    min  sum_{i=1..N} x~(k+i)' Q x~(k+i) + u(k+i-1)' R u(k+i-1)  +  x~(k+N)' P x~(k+N)
+    s.t. x(k+i+1) = A x(k+i) + B u(k+i),   |u| <= u_max,
+         h_j(x(k+i+1)) >= (1 - gamma_{m(j)}) h_j(x(k+i))     for every obstacle j, i = 0..N-1,
+
+with h_j(x) = ||p - p_j||^2 - R_j^2 and x~ = x - [goal, 0, 0].  The barrier rows are
+not convex: h_j(x(k+i+1)) is convex, so it is replaced by its linearization around
+the previous iterate (a lower bound), while (1 - gamma) h_j(x(k+i)) is kept exact
+as a convex quadratic.  Each subproblem is a second-order cone program whose
+feasible set lies inside the true one, so every iterate is safe; iterating
+(sequential convex programming) converges to a KKT point of the exact problem.
+
+The subproblem is modelled once per environment in cvxpy with Parameters (DPP).
+Per SCP iteration only parameter values change; the compiled problem data are
+re-evaluated from cvxpy's parametrized program and handed straight to Clarabel
+(see ``_DirectClarabel``), avoiding cvxpy's per-solve overhead.  Barrier rows are
+softened with slack under an exact L1 penalty, so that when no safe input exists
+the controller still returns an input and reports the violation.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import cvxpy as cp
+import numpy as np
+import scipy.sparse as sp
+
+from .environment import ConfigError, Environment
+from .plant import matrices
+
+SLACK_PENALTY = 1e5
+VIOLATION_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """One MPC step: the input to apply and what the solver saw."""
+
+    u: np.ndarray            # u(k|k), shape (2,)
+    U: np.ndarray            # u(k..k+N-1|k), shape (N, 2)
+    X: np.ndarray            # x(k+1..k+N|k), shape (N, 4)
+    cost: float              # J of the returned plan (without slack penalty)
+    violation: float         # largest barrier slack used (0 when the plan is safe)
+    iterations: int          # SCP iterations
+    seconds: float           # wall time of the whole step
+    converged: bool
+
+
+def check_gamma(gamma: np.ndarray, names=None) -> np.ndarray:
+    """Barrier rates must lie in (0, 1]; above 1 the discrete barrier no longer keeps h >= 0."""
+    gamma = np.asarray(gamma, dtype=float)
+    for k, g in enumerate(gamma):
+        if not (np.isfinite(g) and 0.0 < g <= 1.0):
+            label = f" for {names[k]}" if names is not None else ""
+            raise ConfigError(
+                f"gamma{label} must lie in (0, 1] (above 1 the barrier no longer keeps h >= 0); got {g:g}"
+            )
+    return gamma
+
+
+class Controller:
+    """MPC-CBF solved by sequential convex programming; build once per environment."""
+
+    def __init__(
+        self,
+        env: Environment,
+        tolerance: float = 1e-4,
+        max_iterations: int = 20,
+        backend: str = "direct",
+    ):
+        if backend not in ("direct", "cvxpy"):
+            raise ValueError(f"unknown backend {backend!r}")
+        self.env = env
+        cfg = env.controller
+        self.N = N = cfg.horizon
+        self.A, self.B = matrices(cfg.dt)
+        self.u_max = cfg.u_max
+        self.tolerance = tolerance
+        self.max_iterations = max_iterations
+        self.backend = backend
+        self.centers = np.array([o.position for o in env.obstacles])      # (J, 2)
+        self.margins = np.array([o.margin for o in env.obstacles])        # (J,)
+        self.x_goal = env.x_goal
+        self.Qd = np.asarray(cfg.Q, float)
+        self.Rd = np.asarray(cfg.R, float)
+        self.Pd = np.asarray(cfg.P, float)
+        J = len(self.centers)
+        self.J = J
+        self._build(N, J)
+        self._direct = _DirectClarabel(self.problem, self.parameters, self.U, self.slack) if backend == "direct" else None
+        self._previous_U: np.ndarray | None = None
+
+    # ------------------------------------------------------------------ model
+    def _build(self, N: int, J: int) -> None:
+        """The convexified subproblem in condensed form: the inputs are the decision.
+
+        Predicted states are affine in the inputs, x(k+i) = free_i + (Gamma U)_i,
+        where the free response free_i = A^i x(k) is computed outside the model
+        and enters only through parameter values; this keeps every product in
+        the model parameter x variable (DPP).  Barrier row r = i * J + j couples
+        p(k+i) and p(k+i+1).  Rows with i = 0 have the measured h_j(x(k)) on the
+        right and are linear; rows with i >= 1 are cones ||z_r||^2 <= w_r.
+        """
+        A, B = self.A, self.B
+        # Gamma: x(k+1..k+N) = Phi x(k) + Gamma U, U = [u(k); ...; u(k+N-1)]
+        powers = [np.linalg.matrix_power(A, i) for i in range(N + 1)]
+        Gamma = np.zeros((4 * N, 2 * N))
+        for i in range(N):
+            for l in range(i + 1):
+                Gamma[4 * i : 4 * i + 4, 2 * l : 2 * l + 2] = powers[i - l] @ B
+        self.Phi = np.vstack(powers[1:])                                    # (4N, 4)
+        self.Gamma = Gamma
+        W = np.kron(np.eye(N), np.diag(self.Qd))
+        W[-4:, -4:] += np.diag(self.Pd)
+        self.W = W
+        H = Gamma.T @ W @ Gamma + np.kron(np.eye(N), np.diag(self.Rd))
+        H = 0.5 * (H + H.T)
+
+        U = cp.Variable(2 * N, name="U")
+        slack = cp.Variable(N * J, name="slack")
+        linear = cp.Parameter(2 * N, name="linear")          # 2 Gamma' W (Phi x - x_goal)
+        grad = cp.Parameter((2, N * J), name="grad")        # gradient of h_j at p_bar(k+i+1)
+        offset = cp.Parameter(N * J, name="offset")         # constant part of each row
+        root = cp.Parameter((2, (N - 1) * J), nonneg=True, name="root")   # sqrt(1 - gamma_j)
+        zoff = cp.Parameter((2, (N - 1) * J), name="zoff")  # root * (free_i - p_j)
+
+        pos_rows = np.concatenate([[4 * i, 4 * i + 1] for i in range(N)])
+        forced = cp.reshape(Gamma[pos_rows] @ U, (2, N), order="F")      # forced response of p(k+1..k+N)
+        next_rep = forced @ np.kron(np.eye(N), np.ones((1, J)))          # p(k+i+1) for row (i, j)
+        lin = cp.sum(cp.multiply(grad, next_rep), axis=0) + offset + slack
+        constraints = [U <= self.u_max, U >= -self.u_max, slack >= 0, lin[:J] >= 0]
+        if N > 1:
+            cur_rep = forced[:, : N - 1] @ np.kron(np.eye(N - 1), np.ones((1, J)))
+            z = cp.multiply(root, cur_rep) + zoff
+            w = lin[J:]
+            constraints.append(
+                cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, (N - 1) * J), order="F")]), axis=0)
+            )
+        cost = cp.quad_form(U, H, assume_PSD=True) + linear @ U
+        self.problem = cp.Problem(cp.Minimize(cost + SLACK_PENALTY * cp.sum(slack)), constraints)
+        assert self.problem.is_dcp(dpp=True)
+        self.U, self.slack = U, slack
+        self.parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
+
+    # --------------------------------------------------------------- solving
+    def reset(self) -> None:
+        """Forget the warm start (call between episodes)."""
+        self._previous_U = None
+
+    def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
+        """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""
+        return (self.Phi @ x + self.Gamma @ U.reshape(-1)).reshape(self.N, 4)
+
+    def plan_cost(self, X: np.ndarray, U: np.ndarray) -> float:
+        err = X - self.x_goal
+        return float(
+            np.sum(err * err * self.Qd) + np.sum(U * U * self.Rd) + np.sum(err[-1] ** 2 * self.Pd)
+        )
+
+    def h(self, positions: np.ndarray) -> np.ndarray:
+        """h_j at each position: (..., J)."""
+        d = positions[..., None, :] - self.centers
+        return np.sum(d * d, axis=-1) - self.margins**2
+
+    def _parameter_values(self, x: np.ndarray, gamma: np.ndarray, P_bar: np.ndarray) -> dict:
+        """Parameter values for a linearization around predicted positions P_bar (N, 2)."""
+        N, J = self.N, self.J
+        free = (self.Phi @ x).reshape(N, 4)[:, :2]              # free response of p(k+1..k+N)
+        diff = P_bar[:, None, :] - self.centers                # (N, J, 2)
+        g = 2.0 * diff                                          # gradient of h at p_bar
+        h_bar = np.sum(diff * diff, axis=-1) - self.margins**2  # (N, J)
+        # h(p) >= h(p_bar) + g.(p - p_bar), with p = free + forced
+        c = h_bar + np.einsum("njd,njd->nj", g, free[:, None, :] - P_bar[:, None, :])
+        keep = 1.0 - gamma                                      # (J,)
+        c[0] -= keep * self.h(x[:2])                            # row i = 0: constant rhs
+        c[1:] += keep * self.margins**2                         # rows i >= 1: (1-gamma) R^2
+        root = np.sqrt(keep)
+        zoff = root[None, :, None] * (free[: N - 1, None, :] - self.centers)    # (N-1, J, 2)
+        x_err = self.Phi @ x - np.tile(self.x_goal, N)
+        return {
+            "linear": 2.0 * self.Gamma.T @ (self.W @ x_err),
+            "grad": g.reshape(N * J, 2).T,
+            "offset": c.reshape(N * J),
+            "root": np.tile(root, (2, N - 1)),
+            "zoff": zoff.reshape((N - 1) * J, 2).T,
+        }
+
+    def _solve_subproblem(self, values: dict):
+        if self._direct is not None:
+            U, slack = self._direct.solve(values)
+        else:
+            for name, value in values.items():
+                self.parameters[name].value = value
+            self.problem.solve(solver=cp.CLARABEL)
+            if self.U.value is None:
+                raise RuntimeError(f"MPC subproblem could not be solved ({self.problem.status})")
+            U, slack = self.U.value, self.slack.value
+        return U.reshape(self.N, 2), np.asarray(slack)
+
+    def step(self, x: np.ndarray, gamma: np.ndarray, U_init: np.ndarray | None = None) -> StepResult:
+        """One MPC step from measured state x with per-obstacle barrier rates gamma."""
+        t0 = time.perf_counter()
+        x = np.asarray(x, dtype=float)
+        gamma = np.asarray(gamma, dtype=float)
+        if U_init is None:
+            if self._previous_U is None:
+                U_init = np.zeros((self.N, 2))
+            else:
+                U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
+        U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
+        X_bar = self.predict(x, U_bar)
+        converged = False
+        iterations = 0
+        slack = np.zeros(self.N * self.J)
+        for iterations in range(1, self.max_iterations + 1):
+            U_new, slack = self._solve_subproblem(self._parameter_values(x, gamma, X_bar[:, :2]))
+            change = float(np.max(np.abs(U_new - U_bar)))
+            U_bar, X_bar = U_new, self.predict(x, U_new)
+            if change <= self.tolerance:
+                converged = True
+                break
+        self._previous_U = U_bar
+        return StepResult(
+            u=U_bar[0].copy(),
+            U=U_bar,
+            X=X_bar,
+            cost=self.plan_cost(X_bar, U_bar),
+            violation=float(max(np.max(slack, initial=0.0), 0.0)),
+            iterations=iterations,
+            seconds=time.perf_counter() - t0,
+            converged=converged,
+        )
+
+
+class _DirectClarabel:
+    """Solve a DPP cvxpy problem by evaluating its compiled data and calling Clarabel.
+
+    cvxpy compiles the parametrized problem once into affine maps from the
+    parameter vector to the values of the constraint matrix, the right-hand side
+    and the linear cost, with a fixed sparsity pattern.  Each solve only
+    multiplies those maps by the current parameter vector and updates a Clarabel
+    solver built once: no canonicalization, matrix assembly or solver set-up in
+    the loop.  The maps are checked once against cvxpy's own evaluation.
+    """
+
+    def __init__(self, problem: cp.Problem, parameters: dict, *variables: cp.Variable):
+        import clarabel
+
+        self._clarabel = clarabel
+        data, _, _ = problem.get_problem_data(cp.CLARABEL)
+        self.param_prob = pp = data[cp.settings.PARAM_PROB]
+        self.cones = _clarabel_cones(clarabel, data["dims"])
+        self.slices = []
+        for var in variables:
+            col = pp.var_id_to_col[var.id]
+            self.slices.append(slice(col, col + var.size))
+        self.n = pp.x.size
+        self.columns = [(pp.param_id_to_col[p.id], p.size, name) for name, p in parameters.items()]
+        self.vec = np.zeros(pp.total_param_size + 1)
+        self.vec[pp.param_id_to_col[_constant_id()]] = 1.0
+        self._compile_maps()
+        self._check_maps(parameters)
+        self.settings = clarabel.DefaultSettings()
+        self.settings.verbose = False
+        self.settings.presolve_enable = False
+        self.solver = None
+
+    def _compile_maps(self) -> None:
+        """Split cvxpy's reduced tensors into maps for the values of A, b and q."""
+        pp = self.param_prob
+        reduced = pp.reduced_A
+        reduced.cache()
+        indices, indptr, shape = reduced.problem_data_index
+        n = self.n
+        end_a = indptr[n]
+        tensor = sp.csr_matrix(reduced.reduced_mat)
+        self.A_map = -tensor[:end_a]                 # Clarabel wants A x + s = b, s in K
+        self.b_map = tensor[end_a:]
+        self.b_rows = np.asarray(indices[end_a:])
+        self.m = shape[0]
+        pattern = sp.csc_matrix(
+            (np.arange(end_a, dtype=float), np.asarray(indices[:end_a]), np.asarray(indptr[: n + 1])),
+            shape=(shape[0], n),
+        )
+        pattern.sort_indices()
+        self.order = pattern.data.astype(int)        # cvxpy's entry order -> sorted CSC order
+        self.A_indices, self.A_indptr = pattern.indices, pattern.indptr
+        self.q_map = sp.csr_matrix(pp.q)[:n]
+        P, *_ = pp.apply_parameters(quad_obj=True)
+        self.P = sp.triu(P, format="csc")
+
+    def _check_maps(self, parameters: dict) -> None:
+        """Evaluate both ways at random parameter values; they must agree."""
+        rng = np.random.default_rng(0)
+        values = {name: rng.uniform(0.1, 1.0, p.shape) for name, p in parameters.items()}
+        for name, p in parameters.items():
+            p.value = values[name]
+        P, q, _, A, b = self.param_prob.apply_parameters(quad_obj=True, keep_zeros=True)
+        A_mine, b_mine, q_mine = self._data(values)
+        A_mine = sp.csc_matrix((A_mine, self.A_indices, self.A_indptr), shape=(self.m, self.n))
+        ok = (
+            abs(A_mine + A).max() < 1e-9
+            and np.allclose(b_mine, b, atol=1e-9)
+            and np.allclose(q_mine, q, atol=1e-9)
+            and abs(sp.triu(P, format="csc") - self.P).max() < 1e-12
+        )
+        if not ok:
+            raise RuntimeError("compiled problem data do not match cvxpy's evaluation")
+
+    def _data(self, values: dict):
+        vec = self.vec
+        for col, size, name in self.columns:
+            vec[col : col + size] = np.ravel(values[name], order="F")
+        A_values = (self.A_map @ vec)[self.order]
+        b = np.zeros(self.m)
+        b[self.b_rows] = self.b_map @ vec
+        return A_values, b, self.q_map @ vec
+
+    def solve(self, values: dict):
+        A_values, b, q = self._data(values)
+        if self.solver is None:
+            A = sp.csc_matrix((A_values, self.A_indices, self.A_indptr), shape=(self.m, self.n))
+            self.solver = self._clarabel.DefaultSolver(self.P, q, A, b, self.cones, self.settings)
+        else:
+            self.solver.update(q=q, A=A_values, b=b)
+        sol = self.solver.solve()
+        status = str(sol.status)
+        if "Solved" not in status:
+            raise RuntimeError(f"MPC subproblem could not be solved ({status})")
+        x = np.asarray(sol.x)
+        return tuple(x[s] for s in self.slices)
+
+
+def _constant_id():
+    from cvxpy.lin_ops import lin_op
+
+    return lin_op.CONSTANT_ID
+
+
+def _clarabel_cones(clarabel, dims) -> list:
+    cones = []
+    if dims.zero:
+        cones.append(clarabel.ZeroConeT(dims.zero))
+    if dims.nonneg:
+        cones.append(clarabel.NonnegativeConeT(dims.nonneg))
+    for size in dims.soc:
+        cones.append(clarabel.SecondOrderConeT(size))
+    if dims.exp or dims.psd or dims.p3d:
+        raise ValueError("unexpected cone types in the MPC subproblem")
+    return cones

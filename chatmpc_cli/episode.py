@@ -1,0 +1,139 @@
+"""The control loop: plant P and controller C_theta, once per time step, start to goal."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Mapping
+
+import numpy as np
+
+from .controller import VIOLATION_TOLERANCE, Controller, check_gamma
+from .environment import ConfigError, Environment
+from .plant import Plant
+
+
+@dataclass(frozen=True)
+class Episode:
+    """What happened in one run from start to goal (or to max_steps)."""
+
+    environment: str
+    gamma: dict[str, float]
+    obstacle_types: tuple[str, ...]   # one per obstacle, file order
+    states: np.ndarray                # x(0..K), (K+1, 4)
+    inputs: np.ndarray                # u(0..K-1), (K, 2)
+    clearance: np.ndarray             # z: distance minus margin, (K+1, obstacles)
+    reached_goal: bool
+    violation: np.ndarray             # largest barrier slack per step, (K,)
+    iterations: np.ndarray            # SCP iterations per step, (K,)
+    step_seconds: np.ndarray          # controller wall time per step, (K,)
+    cost: float                       # closed-loop cost sum_k l(x(k+1), u(k))
+    wall_seconds: float = 0.0
+    extras: dict = field(default_factory=dict)
+
+    @property
+    def steps(self) -> int:
+        return len(self.inputs)
+
+    @property
+    def min_clearance(self) -> np.ndarray:
+        return self.clearance.min(axis=0)
+
+    @property
+    def barrier_violations(self) -> int:
+        """Steps at which no safe input existed and the barrier had to be softened."""
+        return int(np.sum(self.violation > VIOLATION_TOLERANCE))
+
+    def min_clearance_by_type(self) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for t, c in zip(self.obstacle_types, self.min_clearance):
+            out[t] = min(out.get(t, np.inf), float(c))
+        return out
+
+    def to_dict(self) -> dict:
+        """The JSON record of ``chatmpc run --json``."""
+        return {
+            "environment": self.environment,
+            "gamma": dict(self.gamma),
+            "reached_goal": bool(self.reached_goal),
+            "steps": self.steps,
+            "states": self.states.tolist(),
+            "inputs": self.inputs.tolist(),
+            "obstacle_types": list(self.obstacle_types),
+            "clearance": self.clearance.tolist(),
+            "min_clearance": self.min_clearance.tolist(),
+            "barrier_violations": self.barrier_violations,
+            "max_violation": float(np.max(self.violation, initial=0.0)),
+            "iterations": self.iterations.tolist(),
+            "step_solve_seconds": self.step_seconds.tolist(),
+            "median_step_seconds": float(np.median(self.step_seconds)) if self.steps else 0.0,
+            "closed_loop_cost": self.cost,
+            "wall_seconds": self.wall_seconds,
+        }
+
+
+def gamma_for(env: Environment, gamma: Mapping[str, float] | None) -> dict[str, float]:
+    """Complete and check a per-type gamma mapping (defaults from the environment)."""
+    out = dict(env.gamma0)
+    for name, value in (gamma or {}).items():
+        if name not in out:
+            raise ConfigError(
+                f"gamma: no obstacle of type '{name}' in environment {env.name}; "
+                f"types are {', '.join(env.types)}"
+            )
+        out[name] = float(value)
+    check_gamma(np.array([out[t] for t in env.types]), names=env.types)
+    return {t: out[t] for t in env.types}
+
+
+def run_episode(
+    env: Environment,
+    gamma: Mapping[str, float] | None = None,
+    controller: Controller | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> Episode:
+    """Simulate from env.start until within goal_tolerance of the goal or max_steps."""
+    t_start = time.perf_counter()
+    gamma = gamma_for(env, gamma)
+    controller = controller or Controller(env)
+    controller.reset()
+    cfg = env.controller
+    plant = Plant(cfg.dt)
+    gamma_vec = env.gamma_vector(gamma)
+    x_goal = env.x_goal
+    Qd, Rd = np.asarray(cfg.Q), np.asarray(cfg.R)
+
+    x = np.array(env.start, dtype=float)
+    states, inputs, violation, iterations, seconds = [x], [], [], [], []
+    cost = 0.0
+    reached = bool(np.linalg.norm(x - x_goal) < cfg.goal_tolerance)
+    while not reached and len(inputs) < cfg.max_steps:
+        result = controller.step(x, gamma_vec)
+        x = plant.step(x, result.u)
+        err = x - x_goal
+        cost += float(err @ (Qd * err) + result.u @ (Rd * result.u))
+        states.append(x)
+        inputs.append(result.u)
+        violation.append(result.violation)
+        iterations.append(result.iterations)
+        seconds.append(result.seconds)
+        reached = bool(np.linalg.norm(err) < cfg.goal_tolerance)
+        if progress is not None:
+            progress(len(inputs), cfg.max_steps)
+
+    states = np.array(states)
+    clearance = np.stack([o.clearance(states[:, :2]) for o in env.obstacles], axis=1)
+    return Episode(
+        environment=env.name,
+        gamma=gamma,
+        obstacle_types=tuple(o.type for o in env.obstacles),
+        states=states,
+        inputs=np.array(inputs).reshape(-1, 2),
+        clearance=clearance,
+        reached_goal=reached,
+        violation=np.array(violation, dtype=float),
+        iterations=np.array(iterations, dtype=int),
+        step_seconds=np.array(seconds, dtype=float),
+        cost=cost,
+        wall_seconds=time.perf_counter() - t_start,
+    )
