@@ -10,7 +10,9 @@ Each controller is built once per environment and warmed up by one untimed
 episode, outside the measured region.  Reported per (environment, theta):
 
 * per-step solve time (median and p90 over all steps of all rounds) of each,
-  and the ratio ours / reference of the medians;
+  and the ratio ours / reference of the medians: for ours the controller's
+  own per-step wall time (``Episode.step_seconds``, every SCP iteration), for
+  the reference the wall time of the IPOPT call(s) only;
 * closed-loop cost sum_k x~(k+1)' Q x~(k+1) + u(k)' R u(k) of each, computed
   here from each trajectory with the same formula, and the relative
   difference (ours - reference) / reference;
@@ -261,7 +263,7 @@ def print_report(report: dict) -> None:
                 f"{_fmt(cmp_['time_ratio'], '.2f')}×",
                 f"{ours['cost']:.3f}",
                 f"{ref['cost']:.3f}",
-                f"{cmp_['cost_relative_difference'] * 100:+.3f}%",
+                f"{cmp_['cost_relative_difference']:+.1e}",
                 f"{cmp_['max_position_distance']:.2e}",
                 f"{ours['barrier_violations']}/{ref['barrier_violations']}",
                 f"{_fmt(ours['iterations_median'], 'g')}/{_fmt(ours['iterations_max'], 'd')}",
@@ -274,7 +276,8 @@ def print_report(report: dict) -> None:
         table.add_row(*cells)
     console.print(table)
     console.print(
-        "time: solver wall time per closed-loop step, median/p90 over all steps of all rounds; "
+        "time: wall time per closed-loop step (ours: the controller's step, all SCP iterations; "
+        "reference: the IPOPT call(s)), median/p90 over all steps of all rounds; "
         "time ratio = ours/reference (medians); cost Δ = (ours − ref)/ref; "
         "max pos gap = largest distance between the two position trajectories over their common steps."
     )
