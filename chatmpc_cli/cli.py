@@ -159,6 +159,89 @@ def run(
         console.print(f"record:  {json_path}")
 
 
+@app.command()
+def interpret(
+    text: Optional[List[str]] = typer.Argument(
+        None, help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
+    ),
+    env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
+    model: Optional[str] = typer.Option(
+        None, "--model", "-m", help="SentenceTransformer model folder or locally cached name (default: all-MiniLM-L6-v2)."
+    ),
+    update: str = typer.Option("multiplicative", "--update", help="Parameter updater: multiplicative or additive."),
+    gamma_min: float = typer.Option(0.01, "--gamma-min", help="Lower bound of every gamma, in (0, 1]."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
+) -> None:
+    """Show how prompts change theta: the update marker and gamma before and after.
+
+    Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    """
+    from rich.markup import escape
+    from rich.table import Table
+
+    from .interpreter import MODES, Interpreter, ModelError, PromptError
+
+    environment = _load_env(env)
+    if update not in MODES:
+        fail(f"--update {update!r}: expected {' or '.join(MODES)}")
+    if not (0 < gamma_min <= 1):
+        fail(f"--gamma-min {gamma_min:g}: must lie in (0, 1]")
+    interpreter = Interpreter(environment.types, model=model)
+    try:
+        interpreter.load()
+    except ModelError as exc:
+        fail(str(exc))
+
+    def prompts():
+        if text:
+            for k, item in enumerate(text, 1):
+                yield f"prompt {k}", item, None
+            return
+        for k, raw in enumerate(sys.stdin.buffer, 1):
+            raw = raw.rstrip(b"\r\n")
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                yield f"line {k}", None, f"not valid UTF-8 (byte {exc.start + 1})"
+                continue
+            if line.strip():
+                yield f"line {k}", line, None
+
+    theta = {t: float(environment.gamma0[t]) for t in environment.types}
+    failed = 0
+    for where, prompt, problem in prompts():
+        if problem is None:
+            try:
+                result = interpreter.interpret(
+                    prompt, theta, environment.update_constant, mode=update, gamma_min=gamma_min
+                )
+            except PromptError as exc:
+                problem = str(exc)
+        if problem is not None:
+            failed += 1
+            err_console.print(f"[bold red]error:[/] {where}: {problem}", soft_wrap=True, markup=True)
+            continue
+        theta = dict(result.gamma_after)
+        if as_json:
+            sys.stdout.write(json.dumps(result.as_dict(), ensure_ascii=False) + "\n")
+            sys.stdout.flush()
+            continue
+        console.print(f"[bold]> {escape(result.prompt)}[/]", soft_wrap=True)
+        table = Table(show_edge=False, box=None, padding=(0, 2))
+        table.add_column("type")
+        table.add_column("marker", justify="right")
+        table.add_column("gamma before", justify="right")
+        table.add_column("gamma after", justify="right")
+        for t in environment.types:
+            s = result.marker[t]
+            shown = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
+            table.add_row(t, shown, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
+        console.print(table, markup=True)
+        console.print(f"  [dim]{escape(result.note)}[/]", soft_wrap=True)
+    if failed:
+        raise typer.Exit(1)
+
+
 def _gamma(environment, values: dict[str, float]) -> dict[str, float]:
     from .episode import gamma_for
 
