@@ -34,7 +34,10 @@ from .environment import ConfigError, Environment
 from .plant import matrices
 
 SLACK_PENALTY = 1e5
-VIOLATION_TOLERANCE = 1e-6
+# A barrier row counts as violated when its slack exceeds this, in units of h
+# (m^2): well above the solver's feasibility accuracy on these data (about 1e-6),
+# far below anything visible (1e-5 m^2 is about 1e-5 m of distance at R = 0.5).
+VIOLATION_TOLERANCE = 1e-5
 
 
 @dataclass(frozen=True)
@@ -91,23 +94,23 @@ class Controller:
         self.Pd = np.asarray(cfg.P, float)
         J = len(self.centers)
         self.J = J
-        self._build(N, J)
-        self._direct = _DirectClarabel(self.problem, self.parameters, self.U, self.slack) if backend == "direct" else None
+        self._prepare(N)
+        # The hard subproblem is solved first; the softened one (slack on every
+        # barrier row) only when the hard one has no solution.
+        # A relaxed one without barrier rows is tried first when the last step's
+        # plan touched no barrier: when its optimum satisfies them, it is exact.
+        self.hard = self._build(N, J, "hard")
+        self.soft = self._build(N, J, "soft")
+        self.relaxed = self._build(N, J, "relaxed")
+        if self.soft.direct is not None:       # rarely used, and its slack must be accurate
+            self.soft.direct.settings.iterative_refinement_enable = True
         self._previous_U: np.ndarray | None = None
+        self._previous_free = True
 
     # ------------------------------------------------------------------ model
-    def _build(self, N: int, J: int) -> None:
-        """The convexified subproblem in condensed form: the inputs are the decision.
-
-        Predicted states are affine in the inputs, x(k+i) = free_i + (Gamma U)_i,
-        where the free response free_i = A^i x(k) is computed outside the model
-        and enters only through parameter values; this keeps every product in
-        the model parameter x variable (DPP).  Barrier row r = i * J + j couples
-        p(k+i) and p(k+i+1).  Rows with i = 0 have the measured h_j(x(k)) on the
-        right and are linear; rows with i >= 1 are cones ||z_r||^2 <= w_r.
-        """
+    def _prepare(self, N: int) -> None:
+        """Prediction matrices: x(k+1..k+N) = Phi x(k) + Gamma U, U = [u(k); ...; u(k+N-1)]."""
         A, B = self.A, self.B
-        # Gamma: x(k+1..k+N) = Phi x(k) + Gamma U, U = [u(k); ...; u(k+N-1)]
         powers = [np.linalg.matrix_power(A, i) for i in range(N + 1)]
         Gamma = np.zeros((4 * N, 2 * N))
         for i in range(N):
@@ -119,10 +122,27 @@ class Controller:
         W[-4:, -4:] += np.diag(self.Pd)
         self.W = W
         H = Gamma.T @ W @ Gamma + np.kron(np.eye(N), np.diag(self.Rd))
-        H = 0.5 * (H + H.T)
+        self.H = 0.5 * (H + H.T)
+        # linear cost 2 Gamma' W (Phi x - x_goal) = L x + l0; free positions = Phi_p x
+        linear_cost = 2.0 * Gamma.T @ W
+        self._L = linear_cost @ self.Phi
+        self._l0 = -linear_cost @ np.tile(self.x_goal, N)
+        self._Phi_p = self.Phi.reshape(N, 4, 4)[:, :2, :]
+        self._cone_obstacle = np.tile(np.arange(self.J), N - 1)             # obstacle of cone row
 
+    def _build(self, N: int, J: int, kind: str) -> "_Subproblem":
+        """The convexified subproblem in condensed form: the inputs are the decision.
+
+        Predicted states are affine in the inputs, x(k+i) = free_i + (Gamma U)_i,
+        where the free response free_i = A^i x(k) is computed outside the model
+        and enters only through parameter values; this keeps every product in
+        the model parameter x variable (DPP).  Barrier row r = i * J + j couples
+        p(k+i) and p(k+i+1).  Rows with i = 0 have the measured h_j(x(k)) on the
+        right and are linear; rows with i >= 1 are cones ||z_r||^2 <= w_r.
+        ``kind`` is "hard", "soft" (every row gets a slack under an exact L1
+        penalty) or "relaxed" (no barrier rows at all).
+        """
         U = cp.Variable(2 * N, name="U")
-        slack = cp.Variable(N * J, name="slack")
         linear = cp.Parameter(2 * N, name="linear")          # 2 Gamma' W (Phi x - x_goal)
         grad = cp.Parameter((2, N * J), name="grad")        # gradient of h_j at p_bar(k+i+1)
         offset = cp.Parameter(N * J, name="offset")         # constant part of each row
@@ -130,10 +150,21 @@ class Controller:
         zoff = cp.Parameter((2, (N - 1) * J), name="zoff")  # root * (free_i - p_j)
 
         pos_rows = np.concatenate([[4 * i, 4 * i + 1] for i in range(N)])
-        forced = cp.reshape(Gamma[pos_rows] @ U, (2, N), order="F")      # forced response of p(k+1..k+N)
+        forced = cp.reshape(self.Gamma[pos_rows] @ U, (2, N), order="F")  # forced response of p(k+1..k+N)
         next_rep = forced @ np.kron(np.eye(N), np.ones((1, J)))          # p(k+i+1) for row (i, j)
-        lin = cp.sum(cp.multiply(grad, next_rep), axis=0) + offset + slack
-        constraints = [U <= self.u_max, U >= -self.u_max, slack >= 0, lin[:J] >= 0]
+        lin = cp.sum(cp.multiply(grad, next_rep), axis=0) + offset
+        constraints = [U <= self.u_max, U >= -self.u_max]
+        objective = cp.quad_form(U, self.H, assume_PSD=True) + linear @ U
+        if kind == "relaxed":
+            return _Subproblem(cp.Problem(cp.Minimize(objective), constraints), U, None,
+                               {"linear": linear}, direct=self.backend == "direct")
+        slack = None
+        if kind == "soft":
+            slack = cp.Variable(N * J, name="slack")
+            lin = lin + slack
+            constraints.append(slack >= 0)
+            objective = objective + SLACK_PENALTY * cp.sum(slack)
+        constraints.append(lin[:J] >= 0)
         if N > 1:
             cur_rep = forced[:, : N - 1] @ np.kron(np.eye(N - 1), np.ones((1, J)))
             z = cp.multiply(root, cur_rep) + zoff
@@ -141,16 +172,16 @@ class Controller:
             constraints.append(
                 cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, (N - 1) * J), order="F")]), axis=0)
             )
-        cost = cp.quad_form(U, H, assume_PSD=True) + linear @ U
-        self.problem = cp.Problem(cp.Minimize(cost + SLACK_PENALTY * cp.sum(slack)), constraints)
-        assert self.problem.is_dcp(dpp=True)
-        self.U, self.slack = U, slack
-        self.parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
+        problem = cp.Problem(cp.Minimize(objective), constraints)
+        assert problem.is_dcp(dpp=True)
+        parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
+        return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
 
     # --------------------------------------------------------------- solving
     def reset(self) -> None:
         """Forget the warm start (call between episodes)."""
         self._previous_U = None
+        self._previous_free = True
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""
@@ -167,74 +198,180 @@ class Controller:
         d = positions[..., None, :] - self.centers
         return np.sum(d * d, axis=-1) - self.margins**2
 
-    def _parameter_values(self, x: np.ndarray, gamma: np.ndarray, P_bar: np.ndarray) -> dict:
+    def _step_data(self, x: np.ndarray, gamma: np.ndarray) -> "_StepData":
+        """What stays fixed over the SCP iterations of one step."""
+        keep = 1.0 - gamma                                       # (J,)
+        free = self._Phi_p @ x                                   # free response of p(k+1..k+N), (N, 2)
+        root = np.sqrt(keep)[self._cone_obstacle]                # per cone row
+        zoff = (free[:-1, None, :] - self.centers).reshape(-1, 2) * root[:, None]
+        d0 = x[:2] - self.centers
+        return _StepData(
+            x=x,
+            keep=keep,
+            free=free,
+            h0=np.einsum("jd,jd->j", d0, d0) - self.margins**2,
+            linear=self._L @ x + self._l0,
+            root=np.broadcast_to(root, (2, root.size)),
+            zoff=zoff.T,
+        )
+
+    def _geometry(self, P: np.ndarray):
+        """h_j and its gradient at predicted positions P (N, 2): (N, J) and (N, J, 2)."""
+        diff = P[:, None, :] - self.centers
+        return np.einsum("njd,njd->nj", diff, diff) - self.margins**2, 2.0 * diff
+
+    def _parameter_values(self, data: "_StepData", P_bar: np.ndarray, h_bar, g) -> dict:
         """Parameter values for a linearization around predicted positions P_bar (N, 2)."""
-        N, J = self.N, self.J
-        free = (self.Phi @ x).reshape(N, 4)[:, :2]              # free response of p(k+1..k+N)
-        diff = P_bar[:, None, :] - self.centers                # (N, J, 2)
-        g = 2.0 * diff                                          # gradient of h at p_bar
-        h_bar = np.sum(diff * diff, axis=-1) - self.margins**2  # (N, J)
         # h(p) >= h(p_bar) + g.(p - p_bar), with p = free + forced
-        c = h_bar + np.einsum("njd,njd->nj", g, free[:, None, :] - P_bar[:, None, :])
-        keep = 1.0 - gamma                                      # (J,)
-        c[0] -= keep * self.h(x[:2])                            # row i = 0: constant rhs
-        c[1:] += keep * self.margins**2                         # rows i >= 1: (1-gamma) R^2
-        root = np.sqrt(keep)
-        zoff = root[None, :, None] * (free[: N - 1, None, :] - self.centers)    # (N-1, J, 2)
-        x_err = self.Phi @ x - np.tile(self.x_goal, N)
+        c = h_bar + np.einsum("njd,nd->nj", g, data.free - P_bar)
+        c[0] -= data.keep * data.h0                              # row i = 0: constant rhs
+        c[1:] += data.keep * self.margins**2                     # rows i >= 1: (1-gamma) R^2
         return {
-            "linear": 2.0 * self.Gamma.T @ (self.W @ x_err),
-            "grad": g.reshape(N * J, 2).T,
-            "offset": c.reshape(N * J),
-            "root": np.tile(root, (2, N - 1)),
-            "zoff": zoff.reshape((N - 1) * J, 2).T,
+            "linear": data.linear,
+            "grad": g.reshape(-1, 2).T,
+            "offset": c.reshape(-1),
+            "root": data.root,
+            "zoff": data.zoff,
         }
 
     def _solve_subproblem(self, values: dict):
-        if self._direct is not None:
-            U, slack = self._direct.solve(values)
-        else:
-            for name, value in values.items():
-                self.parameters[name].value = value
-            self.problem.solve(solver=cp.CLARABEL)
-            if self.U.value is None:
-                raise RuntimeError(f"MPC subproblem could not be solved ({self.problem.status})")
-            U, slack = self.U.value, self.slack.value
-        return U.reshape(self.N, 2), np.asarray(slack)
+        """Inputs (N, 2) and barrier slack (rows) of the convexified subproblem."""
+        U = self.hard.solve(values)
+        if U is not None:
+            return U.reshape(self.N, 2), None
+        solution = self.soft.solve(values)
+        if solution is None:
+            raise RuntimeError("MPC subproblem could not be solved, even with softened barriers")
+        U, slack = solution
+        return U.reshape(self.N, 2), np.maximum(slack, 0.0).reshape(self.N, self.J)
+
+    def _barrier_residual(self, data: "_StepData", h_next_lin, h_new):
+        """Rows' h(p(k+i+1)) (as given) minus (1 - gamma) h(p(k+i)), (N, J)."""
+        rhs = np.empty_like(h_new)
+        rhs[0] = data.keep * data.h0
+        rhs[1:] = data.keep * h_new[:-1]
+        return h_next_lin - rhs
+
+    def _tight(self, data, P_bar, h_bar, g, P_new, h_new, slack, active_margin=1e-5) -> bool:
+        """Is the new plan a KKT point of the exact problem already?
+
+        The subproblem differs from the exact problem only in the barrier rows'
+        next-position term, linearized at P_bar.  Rows inactive at the solution
+        carry no multiplier, so if every active row's next position stayed at
+        its linearization point (within the tolerance), the subproblem's KKT
+        conditions are the exact problem's, and one more iteration would
+        return the same plan.
+        """
+        step = P_new - P_bar
+        lin = h_bar + np.einsum("njd,nd->nj", g, step)           # linearized h(p(k+i+1))
+        residual = self._barrier_residual(data, lin, h_new)
+        if slack is not None:
+            residual = residual + slack
+        active = residual <= active_margin
+        if not active.any():
+            return True
+        moved = np.sqrt(np.einsum("nd,nd->n", step, step))       # (N,) per next position
+        return bool(np.max(moved[:, None] * active) <= self.tolerance)
+
+    def _relaxed_plan(self, data: "_StepData"):
+        """The plan without barrier rows, when it happens to satisfy them all.
+
+        Dropping the barrier rows relaxes the problem; if the relaxed optimum
+        satisfies the exact barrier rows, it is the exact problem's optimum.
+        """
+        U = self.relaxed.solve({"linear": data.linear})
+        if U is None:
+            return None
+        U = U.reshape(self.N, 2)
+        X = self.predict(data.x, U)
+        h, _ = self._geometry(X[:, :2])
+        if np.min(self._barrier_residual(data, h, h)) < 0.0:
+            return None
+        return U, X
 
     def step(self, x: np.ndarray, gamma: np.ndarray, U_init: np.ndarray | None = None) -> StepResult:
         """One MPC step from measured state x with per-obstacle barrier rates gamma."""
         t0 = time.perf_counter()
         x = np.asarray(x, dtype=float)
         gamma = np.asarray(gamma, dtype=float)
-        if U_init is None:
-            if self._previous_U is None:
-                U_init = np.zeros((self.N, 2))
-            else:
-                U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
-        U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
-        X_bar = self.predict(x, U_bar)
-        converged = False
-        iterations = 0
-        slack = np.zeros(self.N * self.J)
-        for iterations in range(1, self.max_iterations + 1):
-            U_new, slack = self._solve_subproblem(self._parameter_values(x, gamma, X_bar[:, :2]))
-            change = float(np.max(np.abs(U_new - U_bar)))
-            U_bar, X_bar = U_new, self.predict(x, U_new)
-            if change <= self.tolerance:
-                converged = True
-                break
+        data = self._step_data(x, gamma)
+        slack = None
+        converged, iterations = False, 0
+        relaxed = self._relaxed_plan(data) if self._previous_free and U_init is None else None
+        if relaxed is not None:
+            U_bar, X_bar = relaxed
+            converged, iterations = True, 1
+        else:
+            if U_init is None:
+                if self._previous_U is None:
+                    U_init = np.zeros((self.N, 2))
+                else:
+                    U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
+            U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
+            X_bar = self.predict(x, U_bar)
+            P_bar = X_bar[:, :2]
+            h_bar, g = self._geometry(P_bar)
+            for iterations in range(1, self.max_iterations + 1):
+                U_new, slack = self._solve_subproblem(self._parameter_values(data, P_bar, h_bar, g))
+                X_new = self.predict(x, U_new)
+                P_new = X_new[:, :2]
+                h_new, g_new = self._geometry(P_new)
+                done = float(np.max(np.abs(U_new - U_bar))) <= self.tolerance or self._tight(
+                    data, P_bar, h_bar, g, P_new, h_new, slack
+                )
+                U_bar, X_bar, P_bar, h_bar, g = U_new, X_new, P_new, h_new, g_new
+                if done:
+                    converged = True
+                    break
         self._previous_U = U_bar
+        self._previous_free = relaxed is not None
         return StepResult(
             u=U_bar[0].copy(),
             U=U_bar,
             X=X_bar,
             cost=self.plan_cost(X_bar, U_bar),
-            violation=float(max(np.max(slack, initial=0.0), 0.0)),
+            violation=0.0 if slack is None else float(np.max(slack)),
             iterations=iterations,
             seconds=time.perf_counter() - t0,
             converged=converged,
         )
+
+
+@dataclass(frozen=True)
+class _StepData:
+    x: np.ndarray
+    keep: np.ndarray       # 1 - gamma, per obstacle
+    free: np.ndarray       # free response of the positions, (N, 2)
+    h0: np.ndarray         # h_j at the measured position
+    linear: np.ndarray     # linear cost term
+    root: np.ndarray       # sqrt(1 - gamma) per cone row
+    zoff: np.ndarray       # cone offset per cone row
+
+
+class _Subproblem:
+    """One cvxpy model of the subproblem and the way it is solved."""
+
+    def __init__(self, problem, U, slack, parameters, direct: bool):
+        self.problem, self.U, self.slack, self.parameters = problem, U, slack, parameters
+        variables = (U,) if slack is None else (U, slack)
+        self.direct = _DirectClarabel(problem, parameters, *variables) if direct else None
+
+    def solve(self, values: dict):
+        """U (and slack, when softened), or None when there is no solution."""
+        if self.direct is not None:
+            out = self.direct.solve(values)
+            if out is None:
+                return None
+            return out[0] if self.slack is None else out
+        for name, value in values.items():
+            self.parameters[name].value = value
+        try:
+            self.problem.solve(solver=cp.CLARABEL)
+        except cp.error.SolverError:
+            return None
+        if self.problem.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) or self.U.value is None:
+            return None
+        return self.U.value if self.slack is None else (self.U.value, self.slack.value)
 
 
 class _DirectClarabel:
@@ -267,7 +404,8 @@ class _DirectClarabel:
         self._check_maps(parameters)
         self.settings = clarabel.DefaultSettings()
         self.settings.verbose = False
-        self.settings.presolve_enable = False
+        self.settings.presolve_enable = False           # keeps the data updatable
+        self.settings.iterative_refinement_enable = False   # small, well-scaled KKT systems
         self.solver = None
 
     def _compile_maps(self) -> None:
@@ -293,6 +431,13 @@ class _DirectClarabel:
         self.q_map = sp.csr_matrix(pp.q)[:n]
         P, *_ = pp.apply_parameters(quad_obj=True)
         self.P = sp.triu(P, format="csc")
+        # one matrix for all three, rows of A already in sorted CSC order
+        self.data_map = sp.vstack([self.A_map[self.order], self.b_map, self.q_map], format="csr")
+        n_a, n_b = len(self.order), self.b_map.shape[0]
+        self.A_part = slice(0, n_a)
+        self.b_part = slice(n_a, n_a + n_b)
+        self.q_part = slice(n_a + n_b, n_a + n_b + self.q_map.shape[0])
+        self.b_template = np.zeros(self.m)
 
     def _check_maps(self, parameters: dict) -> None:
         """Evaluate both ways at random parameter values; they must agree."""
@@ -316,10 +461,10 @@ class _DirectClarabel:
         vec = self.vec
         for col, size, name in self.columns:
             vec[col : col + size] = np.ravel(values[name], order="F")
-        A_values = (self.A_map @ vec)[self.order]
-        b = np.zeros(self.m)
-        b[self.b_rows] = self.b_map @ vec
-        return A_values, b, self.q_map @ vec
+        out = self.data_map @ vec
+        b = self.b_template.copy()
+        b[self.b_rows] = out[self.b_part]
+        return out[self.A_part], b, out[self.q_part]
 
     def solve(self, values: dict):
         A_values, b, q = self._data(values)
@@ -329,9 +474,8 @@ class _DirectClarabel:
         else:
             self.solver.update(q=q, A=A_values, b=b)
         sol = self.solver.solve()
-        status = str(sol.status)
-        if "Solved" not in status:
-            raise RuntimeError(f"MPC subproblem could not be solved ({status})")
+        if str(sol.status) not in ("Solved", "AlmostSolved"):
+            return None
         x = np.asarray(sol.x)
         return tuple(x[s] for s in self.slices)
 

@@ -7,6 +7,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from chatmpc_cli.environment import parse_environment
+from chatmpc_cli.controller import VIOLATION_TOLERANCE
 from chatmpc_cli.episode import run_episode
 
 coordinate = st.floats(-6.0, 6.0, allow_nan=False)
@@ -48,8 +49,8 @@ def test_h_stays_nonnegative_at_every_step(case):
     g = env.gamma_vector(episode.gamma)
     h = np.stack([o.h(episode.states[:, :2]) for o in env.obstacles], axis=1)
     assert np.all(h >= -1e-7), h.min()
-    safe_steps = episode.violation <= 1e-6
+    safe_steps = episode.violation <= VIOLATION_TOLERANCE
     # where no slack was needed the discrete barrier condition holds row by row
     rhs = (1 - g) * h[:-1]
-    assert np.all((h[1:] >= rhs - 1e-6)[safe_steps])
+    assert np.all((h[1:] >= rhs - VIOLATION_TOLERANCE)[safe_steps])
     assert np.all(np.abs(episode.inputs) <= env.controller.u_max + 1e-7)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from chatmpc_cli.controller import VIOLATION_TOLERANCE
 from chatmpc_cli.episode import run_episode
 from conftest import PAPER_TRIALS
 
@@ -43,7 +44,7 @@ def test_discrete_barrier_holds_at_every_step(paper_runs):
         gamma = env.gamma_vector(episode.gamma)
         h = np.stack([o.h(episode.states[:, :2]) for o in env.obstacles], axis=1)
         assert np.all(h >= 0)
-        assert np.all(h[1:] >= (1 - gamma) * h[:-1] - 1e-6)
+        assert np.all(h[1:] >= (1 - gamma) * h[:-1] - VIOLATION_TOLERANCE)
 
 
 def test_episode_record_has_one_entry_per_step(paper_runs):
