@@ -15,10 +15,12 @@ How f_int works:
 2. Cut the prompt into clauses ("but", "and", ";", ",", ...) and give every
    clause the types it talks about; a clause without a type ("it breaks
    easily") belongs to its neighbour (:func:`split_units`).
-3. Replace each type name by a neutral placeholder, embed the clause with a
+3. Replace each type name by a neutral placeholder, take the negation words
+   out (remembering that they were there), embed the clause with a
    sentence-transformers model and classify the embedding as *away*, *closer*
-   or *none* with a logistic-regression classifier trained on the example
-   sentences in ``prompts/`` (:class:`IntentClassifier`).
+   or *none* with a classifier (logistic regression averaged with a
+   nearest-neighbour vote) trained on the example sentences in ``prompts/``
+   (:class:`IntentClassifier`).
 4. A clause classified with low confidence gives 0 and a note; so does a
    prompt that names no known type.
 
@@ -721,13 +723,18 @@ def features(embeddings: np.ndarray, negated: Sequence[bool]) -> np.ndarray:
 
 
 class IntentClassifier:
-    """Multinomial logistic regression over sentence-embedding features (L2-regularised)."""
+    """Sentence-embedding classifier: the average of a multinomial logistic regression
+    (L2-regularised, classes balanced) and a k-nearest-neighbour vote among the
+    example clauses of the same polarity (negated or not)."""
 
-    def __init__(self, l2: float = 3e-5, classes: Sequence[str] = CLASSES):
+    def __init__(self, l2: float = 3e-5, k: int = 7, classes: Sequence[str] = CLASSES):
         self.l2 = l2
+        self.k = k
         self.classes = tuple(classes)
         self.W: np.ndarray | None = None
         self.b: np.ndarray | None = None
+        self._X: np.ndarray | None = None
+        self._Y: np.ndarray | None = None
 
     def fit(self, X: np.ndarray, labels: Sequence[str]) -> "IntentClassifier":
         from scipy.optimize import minimize
@@ -756,15 +763,25 @@ class IntentClassifier:
         res = minimize(loss, np.zeros(dim * k + k), jac=True, method="L-BFGS-B", options={"maxiter": 500})
         self.W = res.x[: dim * k].reshape(dim, k)
         self.b = res.x[dim * k:]
+        self._X, self._Y = X, Y
         return self
 
     def predict_proba(self, X: np.ndarray) -> np.ndarray:
-        if self.W is None:
+        if self.W is None or self._X is None or self._Y is None:
             raise RuntimeError("the classifier is not trained")
-        Z = np.asarray(X, dtype=np.float64) @ self.W + self.b
+        X = np.asarray(X, dtype=np.float64)
+        Z = X @ self.W + self.b
         Z -= Z.max(axis=1, keepdims=True)
         P = np.exp(Z)
-        return P / P.sum(axis=1, keepdims=True)
+        P /= P.sum(axis=1, keepdims=True)
+        # neighbours: cosine similarity of the embedding blocks (zero across polarities),
+        # examples of the same polarity first
+        same = X[:, -1:] == self._X[:, -1][None, :]
+        S = X[:, :-1] @ self._X[:, :-1].T + 10.0 * same
+        k = min(self.k, S.shape[1])
+        nearest = np.argpartition(-S, k - 1, axis=1)[:, :k]
+        votes = self._Y[nearest].mean(axis=1)
+        return 0.5 * P + 0.5 * votes
 
 
 _CLASSIFIERS: dict[tuple[str, str], IntentClassifier] = {}
@@ -843,7 +860,9 @@ class Interpreter:
     """f_int and f_up for the obstacle types of one environment.
 
     The sentence model is loaded lazily, once per process, on the first prompt
-    (or by :meth:`load`); switching to other types reuses it.
+    (or by :meth:`load`); switching to other types reuses it.  ``embedder`` is
+    any object with ``name``, ``identity`` and ``encode(sentences) -> array``
+    to use instead of a sentence-transformers model.
     """
 
     def __init__(
@@ -852,6 +871,7 @@ class Interpreter:
         model: str | os.PathLike | None = None,
         threshold: float = CONFIDENCE_THRESHOLD,
         examples: Path | None = None,
+        embedder: "Embedder | None" = None,
     ):
         types = tuple(" ".join(str(t).split()) for t in types)
         if not types or any(not t for t in types):
@@ -862,13 +882,13 @@ class Interpreter:
         self.model = model
         self.threshold = float(threshold)
         self._examples_folder = examples
-        self._embedder: Embedder | None = None
+        self._embedder: Embedder | None = embedder
         self._classifier: IntentClassifier | None = None
 
     def load(self) -> "Interpreter":
         """Load the model and train the classifier now (otherwise on first use)."""
         if self._classifier is None:
-            embedder = load_embedder(self.model)
+            embedder = self._embedder if self._embedder is not None else load_embedder(self.model)
             examples = load_examples(self._examples_folder)
             self._classifier = _trained_classifier(embedder, examples)
             self._embedder = embedder
@@ -876,7 +896,7 @@ class Interpreter:
 
     def with_types(self, types: Sequence[str]) -> "Interpreter":
         """The same model and classifier for another environment's types."""
-        other = Interpreter(types, self.model, self.threshold, self._examples_folder)
+        other = Interpreter(types, self.model, self.threshold, self._examples_folder, self._embedder)
         other._embedder, other._classifier = self._embedder, self._classifier
         return other
 
