@@ -280,7 +280,8 @@ def chat(
     environment = _load_env(env)
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     try:
-        session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=_trial_runner)
+        session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=_trial_runner,
+                                        parallel_pictures=True)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:
@@ -304,6 +305,7 @@ def chat(
     except KeyboardInterrupt:
         how = "interrupted"
     finally:
+        session.close()
         try:
             saved = session.save()
         except OSError as exc:

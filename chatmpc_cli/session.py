@@ -224,6 +224,65 @@ def backup_profile(path: Path) -> Path:
     return target
 
 
+# -------------------------------------------------------------------- pictures
+
+
+def _worker_init() -> None:
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is for the chat, not for drawing
+    from . import render
+
+    render._pyplot()
+
+
+def _worker_ready() -> bool:
+    return True
+
+
+class PictureWorker:
+    """A second process that draws the map while this one draws the clearance plot.
+
+    Drawing dominates a chat turn and the two pictures are independent, so on a
+    machine with a spare core a turn's pictures take about as long as the slower
+    of the two.  The process starts in the background; until it is ready, or if
+    it ever fails, the pictures are simply drawn here one after the other.
+    """
+
+    def __init__(self):
+        self._pool = None
+        self._ready = None
+        try:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            context = multiprocessing.get_context("spawn")
+            self._pool = ProcessPoolExecutor(1, mp_context=context, initializer=_worker_init)
+            self._ready = self._pool.submit(_worker_ready)
+        except Exception:  # no processes available here: draw in this process
+            self._pool = None
+
+    @property
+    def ready(self) -> bool:
+        return self._pool is not None and self._ready is not None and self._ready.done() \
+            and self._ready.exception() is None
+
+    def submit(self, fn, *args):
+        """The future of fn(*args) in the worker, or None to draw here instead."""
+        if not self.ready:
+            return None
+        try:
+            return self._pool.submit(fn, *args)
+        except Exception:
+            self.close()
+            return None
+
+    def close(self) -> None:
+        pool, self._pool = self._pool, None
+        if pool is not None:
+            pool.shutdown(wait=False, cancel_futures=True)
+
+
 # -------------------------------------------------------------------- session
 
 
@@ -246,6 +305,7 @@ class Session:
         runner: Runner | None = None,
         loader: Callable[[str], Environment] = load_environment,
         draw: bool = True,
+        parallel_pictures: bool = False,
     ):
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
@@ -253,6 +313,7 @@ class Session:
         self.runner = runner
         self.loader = loader
         self.draw = draw
+        self._worker: PictureWorker | None = None
         self.env = env
         self.environments: dict[str, Environment] = {}
         self.trials: dict[str, list[Trial]] = {}
@@ -275,6 +336,8 @@ class Session:
         added = self._adopt_types(env)
         if added:
             self.notes.append(added)
+        if parallel_pictures:
+            self._worker = PictureWorker()
 
     # ---------------------------------------------------------------- opening
 
@@ -490,9 +553,27 @@ class Session:
         trials = self.trials[key]
         episodes = [t.episode for t in trials]
         paths = self.picture_paths(env)
-        plot_map(env, episodes, paths["map"], labels=[t.label for t in trials])
+        map_labels = [t.label for t in trials]
+        job = self._worker.submit(plot_map, env, episodes, paths["map"], map_labels) if self._worker else None
         plot_clearance(env, episodes, paths["clearance"], labels=[f"Trial {t.number}" for t in trials])
+        drawn = False
+        if job is not None:
+            try:
+                job.result(timeout=120)
+                drawn = True
+            except KeyboardInterrupt:
+                raise
+            except Exception:       # the worker failed or died: draw here from now on
+                self._worker.close()
+        if not drawn:
+            plot_map(env, episodes, paths["map"], labels=map_labels)
         return {k: str(p) for k, p in paths.items()}
+
+    def close(self) -> None:
+        """Stop the picture process (if any); the session stays usable."""
+        if self._worker is not None:
+            self._worker.close()
+            self._worker = None
 
     # ---------------------------------------------------------------- profile
 
