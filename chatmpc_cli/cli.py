@@ -278,6 +278,8 @@ def chat(
     from .session import ProfileError, open_session
 
     environment = _load_env(env)
+    if Path(out).exists() and not Path(out).is_dir():
+        fail(f"--out {out}: exists and is not a folder")
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     try:
         session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=_trial_runner,

@@ -171,3 +171,11 @@ def test_chat_with_an_environment_that_cannot_be_loaded(tmp_path):
     result = chatmpc("chat", "--env", "nowhere", "--out", tmp_path / "o", cwd=tmp_path, input="")
     assert result.returncode == 2 and "nowhere: no such environment file" in result.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_chat_with_an_output_folder_that_is_a_file(tmp_path):
+    blocker = tmp_path / "out"
+    blocker.write_text("a file")
+    result = chatmpc("chat", "--env", "A", "--out", blocker, cwd=tmp_path, input="/quit\n")
+    assert result.returncode == 2 and "exists and is not a folder" in result.stderr
+    assert blocker.read_text() == "a file"
