@@ -240,6 +240,13 @@ def _worker_ready() -> bool:
     return True
 
 
+def _usable_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
 class PictureWorker:
     """A second process that draws the map while this one draws the clearance plot.
 
@@ -336,7 +343,7 @@ class Session:
         added = self._adopt_types(env)
         if added:
             self.notes.append(added)
-        if parallel_pictures:
+        if parallel_pictures and _usable_cpus() >= 2:
             self._worker = PictureWorker()
 
     # ---------------------------------------------------------------- opening
