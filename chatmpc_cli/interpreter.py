@@ -73,7 +73,7 @@ CLASSES = ("away", "closer", "none")
 MARKER_OF_CLASS = {"away": -1, "closer": +1, "none": 0}
 CONFIDENCE_THRESHOLD = 0.5
 MODES = ("multiplicative", "additive")
-_CACHE_VERSION = "2"
+_CACHE_VERSION = "3"
 
 
 class PromptError(ValueError):
@@ -523,6 +523,19 @@ def _model_identity(path: Path) -> str:
     return h.hexdigest()
 
 
+def _set_torch_threads() -> None:
+    """One thread unless CHATMPC_TORCH_THREADS says otherwise: a prompt is a few
+    short clauses, and several threads on a busy CPU make each one ~20x slower."""
+    import torch
+
+    try:
+        wanted = int(os.environ.get("CHATMPC_TORCH_THREADS", "1"))
+    except ValueError:
+        wanted = 1
+    if wanted > 0 and torch.get_num_threads() != wanted:
+        torch.set_num_threads(wanted)
+
+
 def load_embedder(model: str | os.PathLike | None = None) -> Embedder:
     """Load a SentenceTransformer model once per process (default: all-MiniLM-L6-v2).
 
@@ -572,6 +585,7 @@ def load_embedder(model: str | os.PathLike | None = None) -> Embedder:
                 except Exception:  # pragma: no cover - older or newer transformers
                     pass
                 st = SentenceTransformer(str(path) if path is not None else key, device="cpu", local_files_only=True)
+                _set_torch_threads()
         except ImportError as exc:
             raise ModelError(f"sentence-transformers is not installed ({exc})") from None
         except Exception as exc:  # any failure inside the library: one line for the user
@@ -663,13 +677,16 @@ def _cache_dir() -> Path:
     return (Path(xdg) if xdg else Path.home() / ".cache") / "chatmpc"
 
 
-def _example_embeddings(embedder: Embedder, examples: list[tuple[str, str]], use_cache: bool = True) -> np.ndarray:
-    """Embeddings of the training clauses (negation stripped), cached on disk per
-    model and example set: embedding them all takes a second or two."""
-    key = hashlib.sha256(
+def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:
+    return hashlib.sha256(
         f"{_CACHE_VERSION}|{embedder.identity}|{_examples_digest(examples)}".encode()
     ).hexdigest()[:32]
-    path = _cache_dir() / f"examples-{key}.npy"
+
+
+def _example_embeddings(embedder: Embedder, examples: list[tuple[str, str]], use_cache: bool = True) -> np.ndarray:
+    """Embeddings of the training clauses (negation stripped), cached on disk per
+    model and example set: embedding them all takes a few seconds."""
+    path = _cache_dir() / f"examples-{_cache_key(embedder, examples)}.npy"
     if use_cache:
         try:
             cached = np.load(path, allow_pickle=False)
@@ -679,15 +696,20 @@ def _example_embeddings(embedder: Embedder, examples: list[tuple[str, str]], use
             pass
     emb = embedder.encode([strip_negation(t)[0] for t, _ in examples])
     if use_cache:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp.npy")
-            np.save(tmp, emb, allow_pickle=False)
-            os.replace(tmp, path)
-        except OSError:
-            pass  # a read-only home is no reason to fail
+        _save(path, lambda f: np.save(f, emb, allow_pickle=False))
     return emb
 
+
+def _save(path: Path, write) -> None:
+    """Write a cache file atomically; a read-only cache folder is no reason to fail."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        with open(tmp, "wb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except OSError:
+        pass
 
 
 # ---------------------------------------------------------------- negation
@@ -790,11 +812,23 @@ _CLASSIFIERS: dict[tuple[str, str], IntentClassifier] = {}
 def _trained_classifier(embedder: Embedder, examples: list[tuple[str, str]]) -> IntentClassifier:
     key = (embedder.name, _examples_digest(examples))
     clf = _CLASSIFIERS.get(key)
-    if clf is None:
-        E = _example_embeddings(embedder, examples)
-        X = features(E, [strip_negation(t)[1] for t, _ in examples])
-        clf = IntentClassifier().fit(X, [label for _, label in examples])
-        _CLASSIFIERS[key] = clf
+    if clf is not None:
+        return clf
+    E = _example_embeddings(embedder, examples)
+    X = features(E, [strip_negation(t)[1] for t, _ in examples])
+    labels = [label for _, label in examples]
+    path = _cache_dir() / f"classifier-{_cache_key(embedder, examples)}.npz"
+    clf = IntentClassifier()
+    try:
+        with np.load(path, allow_pickle=False) as saved:
+            clf.W, clf.b = saved["W"], saved["b"]
+        if clf.W.shape != (X.shape[1], len(CLASSES)):
+            raise ValueError("stale")
+        clf._X, clf._Y = X, np.eye(len(CLASSES))[[CLASSES.index(label) for label in labels]]
+    except (OSError, ValueError, KeyError):
+        clf.fit(X, labels)
+        _save(path, lambda f: np.savez(f, W=clf.W, b=clf.b))
+    _CLASSIFIERS[key] = clf
     return clf
 
 
