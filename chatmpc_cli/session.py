@@ -20,16 +20,18 @@ import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
-from .environment import ConfigError, Environment, load_environment
-from .episode import Episode, run_episode
+from .environment import Environment, load_environment
+
+if TYPE_CHECKING:  # the control loop (cvxpy) is imported only when a trial runs
+    from .episode import Episode
 
 PROFILE_FORMAT = 1
 GAMMA_MIN = 0.01
 
 # Runs one episode: (environment, gamma, controller, label) -> Episode.
-Runner = Callable[[Environment, Mapping[str, float], object, str], Episode]
+Runner = Callable[[Environment, Mapping[str, float], object, str], "Episode"]
 
 
 class SessionError(ValueError):
@@ -58,7 +60,7 @@ class Trial:
     gamma: dict[str, float]          # theta restricted to the environment's types
     prompt: str | None
     marker: dict[str, int] | None
-    episode: Episode
+    episode: "Episode"
     pictures: dict[str, str] = field(default_factory=dict)
     changed: bool = True             # did theta change since the previous trial here
     note: str = ""
@@ -524,6 +526,8 @@ class Session:
         if self.runner is not None:
             episode = self.runner(self.env, gamma, controller, label)
         else:
+            from .episode import run_episode
+
             episode = run_episode(self.env, gamma, controller=controller)
         t1 = time.perf_counter()
         note = entry.get("note", "") if entry is not None else ""
