@@ -38,6 +38,11 @@ SLACK_PENALTY = 1e5
 # (m^2): well above the solver's feasibility accuracy on these data (about 1e-6),
 # far below anything visible (1e-5 m^2 is about 1e-5 m of distance at R = 0.5).
 VIOLATION_TOLERANCE = 1e-5
+# A barrier row is taken as active when its residual is at most this (units of h).
+ACTIVE_MARGIN = 1e-5
+# SCP stops once every active row's linearization gap ||p - p_bar||^2 is below
+# this (m^2): the plan is then a KKT point of the exact problem to about 1e-3 in u.
+GAP_TOLERANCE = 1e-7
 
 
 @dataclass(frozen=True)
@@ -74,6 +79,7 @@ class Controller:
         env: Environment,
         tolerance: float = 1e-4,
         max_iterations: int = 20,
+        gap_tolerance: float | None = None,
         backend: str = "direct",
     ):
         if backend not in ("direct", "cvxpy"):
@@ -84,6 +90,7 @@ class Controller:
         self.A, self.B = matrices(cfg.dt)
         self.u_max = cfg.u_max
         self.tolerance = tolerance
+        self.gap_tolerance = GAP_TOLERANCE if gap_tolerance is None else gap_tolerance
         self.max_iterations = max_iterations
         self.backend = backend
         self.centers = np.array([o.position for o in env.obstacles])      # (J, 2)
@@ -95,17 +102,20 @@ class Controller:
         J = len(self.centers)
         self.J = J
         self._prepare(N)
-        # The hard subproblem is solved first; the softened one (slack on every
-        # barrier row) only when the hard one has no solution.
-        # A relaxed one without barrier rows is tried first when the last step's
-        # plan touched no barrier: when its optimum satisfies them, it is exact.
-        self.hard = self._build(N, J, "hard")
+        # Working set: the subproblem carries the barrier rows of only those
+        # obstacles that were active in the last plan.  The model depends only
+        # on how many obstacles it carries (their positions enter as parameter
+        # values), so one model per count is compiled, when first needed;
+        # count 0 is the problem without barrier rows.  The softened model
+        # (slack on every row of every obstacle) is the last resort.
+        self._models: dict[int, _Subproblem] = {}
+        self._working_index: dict[tuple, np.ndarray] = {}
         self.soft = self._build(N, J, "soft")
-        self.relaxed = self._build(N, J, "relaxed")
         if self.soft.direct is not None:       # rarely used, and its slack must be accurate
             self.soft.direct.settings.iterative_refinement_enable = True
+        self._model(J)
         self._previous_U: np.ndarray | None = None
-        self._previous_free = True
+        self._working: tuple = ()
 
     # ------------------------------------------------------------------ model
     def _prepare(self, N: int) -> None:
@@ -177,11 +187,16 @@ class Controller:
         parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
         return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
 
+    def _model(self, count: int) -> "_Subproblem":
+        if count not in self._models:
+            self._models[count] = self._build(self.N, count, "hard" if count else "relaxed")
+        return self._models[count]
+
     # --------------------------------------------------------------- solving
     def reset(self) -> None:
         """Forget the warm start (call between episodes)."""
         self._previous_U = None
-        self._previous_free = True
+        self._working = ()
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""
@@ -201,18 +216,14 @@ class Controller:
     def _step_data(self, x: np.ndarray, gamma: np.ndarray) -> "_StepData":
         """What stays fixed over the SCP iterations of one step."""
         keep = 1.0 - gamma                                       # (J,)
-        free = self._Phi_p @ x                                   # free response of p(k+1..k+N), (N, 2)
-        root = np.sqrt(keep)[self._cone_obstacle]                # per cone row
-        zoff = (free[:-1, None, :] - self.centers).reshape(-1, 2) * root[:, None]
         d0 = x[:2] - self.centers
         return _StepData(
             x=x,
             keep=keep,
-            free=free,
+            root=np.sqrt(keep),
+            free=self._Phi_p @ x,                                # free response of p(k+1..k+N), (N, 2)
             h0=np.einsum("jd,jd->j", d0, d0) - self.margins**2,
             linear=self._L @ x + self._l0,
-            root=np.broadcast_to(root, (2, root.size)),
-            zoff=zoff.T,
         )
 
     def _geometry(self, P: np.ndarray):
@@ -220,74 +231,96 @@ class Controller:
         diff = P[:, None, :] - self.centers
         return np.einsum("njd,njd->nj", diff, diff) - self.margins**2, 2.0 * diff
 
-    def _parameter_values(self, data: "_StepData", P_bar: np.ndarray, h_bar, g) -> dict:
-        """Parameter values for a linearization around predicted positions P_bar (N, 2)."""
+    def _index(self, working: tuple) -> "_Working":
+        if working not in self._working_index:
+            w = np.array(working, dtype=int)
+            self._working_index[working] = _Working(
+                index=w,
+                cone=np.tile(w, self.N - 1),
+                margin2=self.margins[w] ** 2,
+                centers=self.centers[w],
+            )
+        return self._working_index[working]
+
+    def _parameter_values(self, data: "_StepData", working: tuple, P_bar, h_bar, g) -> dict:
+        """Parameter values for the working set's rows, linearized around P_bar (N, 2).
+
+        Values are given flat, in the column-major order of each parameter.
+        """
+        ws = self._index(working)
+        w = ws.index
+        g = g[:, w]                                              # (N, k, 2)
+        keep = data.keep[w]
         # h(p) >= h(p_bar) + g.(p - p_bar), with p = free + forced
-        c = h_bar + np.einsum("njd,nd->nj", g, data.free - P_bar)
-        c[0] -= data.keep * data.h0                              # row i = 0: constant rhs
-        c[1:] += data.keep * self.margins**2                     # rows i >= 1: (1-gamma) R^2
+        c = h_bar[:, w] + np.einsum("njd,nd->nj", g, data.free - P_bar)
+        c[0] -= keep * data.h0[w]                                # row i = 0: constant rhs
+        c[1:] += keep * ws.margin2                               # rows i >= 1: (1-gamma) R^2
+        cone_root = data.root[ws.cone]                           # per cone row (i >= 1, j)
+        zoff = (data.free[:-1, None, :] - ws.centers).reshape(-1, 2) * cone_root[:, None]
         return {
             "linear": data.linear,
-            "grad": g.reshape(-1, 2).T,
+            "grad": g.reshape(-1),
             "offset": c.reshape(-1),
-            "root": data.root,
-            "zoff": data.zoff,
+            "root": np.repeat(cone_root, 2),
+            "zoff": zoff.reshape(-1),
         }
 
-    def _solve_subproblem(self, values: dict):
-        """Inputs (N, 2) and barrier slack (rows) of the convexified subproblem."""
-        U = self.hard.solve(values)
-        if U is not None:
-            return U.reshape(self.N, 2), None
-        solution = self.soft.solve(values)
-        if solution is None:
-            raise RuntimeError("MPC subproblem could not be solved, even with softened barriers")
-        U, slack = solution
-        return U.reshape(self.N, 2), np.maximum(slack, 0.0).reshape(self.N, self.J)
+    def _solve_subproblem(self, data, working: tuple, P_bar, h_bar, g):
+        """Inputs (N, 2), barrier slack (N, J) or None, and the working set used.
 
-    def _barrier_residual(self, data: "_StepData", h_next_lin, h_new):
+        The working set's hard subproblem first; when it has no solution (then
+        neither has the one with every obstacle, which has more rows), the
+        softened one with every obstacle.
+        """
+        everything = tuple(range(self.J))
+        if not working:
+            U = self._model(0).solve({"linear": data.linear})
+        else:
+            U = self._model(len(working)).solve(self._parameter_values(data, working, P_bar, h_bar, g))
+        if U is not None:
+            return U.reshape(self.N, 2), None, working
+        values = self._parameter_values(data, everything, P_bar, h_bar, g)
+        solution = self.soft.solve(values)
+        if solution is None and self.soft.direct is not None:
+            solution = self.soft.solve(values, fresh=True)       # a solver built anew from the data
+        if solution is None:
+            return None, None, everything
+        U, slack = solution
+        return U.reshape(self.N, 2), np.maximum(slack, 0.0).reshape(self.N, self.J), everything
+
+    def _barrier_residual(self, data: "_StepData", h_next, h_new):
         """Rows' h(p(k+i+1)) (as given) minus (1 - gamma) h(p(k+i)), (N, J)."""
         rhs = np.empty_like(h_new)
         rhs[0] = data.keep * data.h0
         rhs[1:] = data.keep * h_new[:-1]
-        return h_next_lin - rhs
+        return h_next - rhs
 
-    def _tight(self, data, P_bar, h_bar, g, P_new, h_new, slack, active_margin=1e-5) -> bool:
+    def _tight(self, data, working, P_bar, h_bar, g, P_new, h_new, slack) -> bool:
         """Is the new plan a KKT point of the exact problem already?
 
-        The subproblem differs from the exact problem only in the barrier rows'
-        next-position term, linearized at P_bar.  Rows inactive at the solution
-        carry no multiplier, so if every active row's next position stayed at
-        its linearization point (within the tolerance), the subproblem's KKT
-        conditions are the exact problem's, and one more iteration would
-        return the same plan.
+        The subproblem differs from the exact problem only in the working rows'
+        next-position term, linearized at P_bar, and in the rows left out, which
+        the caller has checked to be strictly inactive.  Rows inactive at the
+        solution carry no multiplier, so if every active row's next position
+        stayed at its linearization point (within the tolerance), the
+        subproblem's KKT conditions are the exact problem's, and one more
+        iteration would return the same plan.
         """
+        w = self._index(working).index
         step = P_new - P_bar
-        lin = h_bar + np.einsum("njd,nd->nj", g, step)           # linearized h(p(k+i+1))
-        residual = self._barrier_residual(data, lin, h_new)
+        h_w = h_new[:, w]
+        residual = h_bar[:, w] + np.einsum("njd,nd->nj", g[:, w], step)    # linearized h(p(k+i+1))
+        keep = data.keep[w]
+        residual[0] -= keep * data.h0[w]
+        residual[1:] -= keep * h_w[:-1]
         if slack is not None:
-            residual = residual + slack
-        active = residual <= active_margin
+            residual = residual + slack[:, w]
+        active = residual <= ACTIVE_MARGIN
         if not active.any():
             return True
-        moved = np.sqrt(np.einsum("nd,nd->n", step, step))       # (N,) per next position
-        return bool(np.max(moved[:, None] * active) <= self.tolerance)
-
-    def _relaxed_plan(self, data: "_StepData"):
-        """The plan without barrier rows, when it happens to satisfy them all.
-
-        Dropping the barrier rows relaxes the problem; if the relaxed optimum
-        satisfies the exact barrier rows, it is the exact problem's optimum.
-        """
-        U = self.relaxed.solve({"linear": data.linear})
-        if U is None:
-            return None
-        U = U.reshape(self.N, 2)
-        X = self.predict(data.x, U)
-        h, _ = self._geometry(X[:, :2])
-        if np.min(self._barrier_residual(data, h, h)) < 0.0:
-            return None
-        return U, X
+        # the linearization of h at p_bar is exact up to ||p - p_bar||^2
+        gap = np.einsum("nd,nd->n", step, step)                  # (N,) per next position
+        return bool(np.max(gap[:, None] * active) <= self.gap_tolerance)
 
     def step(self, x: np.ndarray, gamma: np.ndarray, U_init: np.ndarray | None = None) -> StepResult:
         """One MPC step from measured state x with per-obstacle barrier rates gamma."""
@@ -295,42 +328,61 @@ class Controller:
         x = np.asarray(x, dtype=float)
         gamma = np.asarray(gamma, dtype=float)
         data = self._step_data(x, gamma)
-        slack = None
-        converged, iterations = False, 0
-        relaxed = self._relaxed_plan(data) if self._previous_free and U_init is None else None
-        if relaxed is not None:
-            U_bar, X_bar = relaxed
-            converged, iterations = True, 1
-        else:
-            if U_init is None:
-                if self._previous_U is None:
-                    U_init = np.zeros((self.N, 2))
-                else:
-                    U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
-            U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
-            X_bar = self.predict(x, U_bar)
-            P_bar = X_bar[:, :2]
-            h_bar, g = self._geometry(P_bar)
-            for iterations in range(1, self.max_iterations + 1):
-                U_new, slack = self._solve_subproblem(self._parameter_values(data, P_bar, h_bar, g))
-                X_new = self.predict(x, U_new)
-                P_new = X_new[:, :2]
-                h_new, g_new = self._geometry(P_new)
-                done = float(np.max(np.abs(U_new - U_bar))) <= self.tolerance or self._tight(
-                    data, P_bar, h_bar, g, P_new, h_new, slack
-                )
-                U_bar, X_bar, P_bar, h_bar, g = U_new, X_new, P_new, h_new, g_new
-                if done:
-                    converged = True
-                    break
+        if U_init is None:
+            if self._previous_U is None:
+                U_init = np.zeros((self.N, 2))
+            else:
+                U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
+        U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
+        X_bar = self.predict(x, U_bar)
+        P_bar = X_bar[:, :2]
+        h_bar, g = self._geometry(P_bar)
+        working = self._working
+        slack, exact = None, None
+        converged, iterations, failed = False, 0, False
+        # each obstacle joins the working set at most once, hence the + J
+        for _ in range(self.max_iterations + self.J):
+            iterations += 1
+            U_new, slack, working = self._solve_subproblem(data, working, P_bar, h_bar, g)
+            if U_new is None:
+                # no solver answer at all (numerical failure): keep the last plan,
+                # which the previous step found safe, and report the step as violated
+                failed = True
+                break
+            X_new = self.predict(x, U_new)
+            P_new = X_new[:, :2]
+            h_new, g_new = self._geometry(P_new)
+            exact = self._barrier_residual(data, h_new, h_new)
+            # obstacles left out must be strictly inactive in the exact problem
+            outside = np.ones(self.J, bool)
+            outside[self._index(working).index] = False
+            late = outside & (np.min(exact, axis=0) <= ACTIVE_MARGIN)
+            if late.any():
+                working = tuple(sorted(set(working) | set(np.flatnonzero(late).tolist())))
+                continue                                         # again, from the same P_bar
+            # without barrier rows the plan is the relaxed optimum: it satisfies
+            # every exact row, so it is the exact optimum
+            done = (
+                not working
+                or float(np.max(np.abs(U_new - U_bar))) <= self.tolerance
+                or self._tight(data, working, P_bar, h_bar, g, P_new, h_new, slack)
+            )
+            U_bar, X_bar, P_bar, h_bar, g = U_new, X_new, P_new, h_new, g_new
+            if done:
+                converged = True
+                break
+            if iterations >= self.max_iterations:
+                break
         self._previous_U = U_bar
-        self._previous_free = relaxed is not None
+        # next step starts with the obstacles whose rows are active now
+        if exact is not None:
+            self._working = tuple(np.flatnonzero(np.min(exact, axis=0) <= ACTIVE_MARGIN).tolist())
         return StepResult(
             u=U_bar[0].copy(),
             U=U_bar,
             X=X_bar,
             cost=self.plan_cost(X_bar, U_bar),
-            violation=0.0 if slack is None else float(np.max(slack)),
+            violation=np.inf if failed else (0.0 if slack is None else float(np.max(slack))),
             iterations=iterations,
             seconds=time.perf_counter() - t0,
             converged=converged,
@@ -338,14 +390,21 @@ class Controller:
 
 
 @dataclass(frozen=True)
+class _Working:
+    index: np.ndarray      # obstacles in the working set
+    cone: np.ndarray       # obstacle of each cone row (i >= 1)
+    margin2: np.ndarray
+    centers: np.ndarray
+
+
+@dataclass(frozen=True)
 class _StepData:
     x: np.ndarray
     keep: np.ndarray       # 1 - gamma, per obstacle
+    root: np.ndarray       # sqrt(1 - gamma), per obstacle
     free: np.ndarray       # free response of the positions, (N, 2)
     h0: np.ndarray         # h_j at the measured position
     linear: np.ndarray     # linear cost term
-    root: np.ndarray       # sqrt(1 - gamma) per cone row
-    zoff: np.ndarray       # cone offset per cone row
 
 
 class _Subproblem:
@@ -356,15 +415,16 @@ class _Subproblem:
         variables = (U,) if slack is None else (U, slack)
         self.direct = _DirectClarabel(problem, parameters, *variables) if direct else None
 
-    def solve(self, values: dict):
+    def solve(self, values: dict, fresh: bool = False):
         """U (and slack, when softened), or None when there is no solution."""
         if self.direct is not None:
-            out = self.direct.solve(values)
+            out = self.direct.solve(values, fresh=fresh)
             if out is None:
                 return None
             return out[0] if self.slack is None else out
         for name, value in values.items():
-            self.parameters[name].value = value
+            param = self.parameters[name]
+            param.value = np.reshape(value, param.shape, order="F")
         try:
             self.problem.solve(solver=cp.CLARABEL)
         except cp.error.SolverError:
@@ -446,7 +506,7 @@ class _DirectClarabel:
         for name, p in parameters.items():
             p.value = values[name]
         P, q, _, A, b = self.param_prob.apply_parameters(quad_obj=True, keep_zeros=True)
-        A_mine, b_mine, q_mine = self._data(values)
+        A_mine, b_mine, q_mine = self._data({k: np.ravel(v, order="F") for k, v in values.items()})
         A_mine = sp.csc_matrix((A_mine, self.A_indices, self.A_indptr), shape=(self.m, self.n))
         ok = (
             abs(A_mine + A).max() < 1e-9
@@ -460,15 +520,15 @@ class _DirectClarabel:
     def _data(self, values: dict):
         vec = self.vec
         for col, size, name in self.columns:
-            vec[col : col + size] = np.ravel(values[name], order="F")
+            vec[col : col + size] = values[name]
         out = self.data_map @ vec
         b = self.b_template.copy()
         b[self.b_rows] = out[self.b_part]
         return out[self.A_part], b, out[self.q_part]
 
-    def solve(self, values: dict):
+    def solve(self, values: dict, fresh: bool = False):
         A_values, b, q = self._data(values)
-        if self.solver is None:
+        if self.solver is None or fresh:
             A = sp.csc_matrix((A_values, self.A_indices, self.A_indptr), shape=(self.m, self.n))
             self.solver = self._clarabel.DefaultSolver(self.P, q, A, b, self.cones, self.settings)
         else:
