@@ -290,10 +290,10 @@ class Controller:
 
     def _barrier_residual(self, data: "_StepData", h_next, h_new):
         """Rows' h(p(k+i+1)) (as given) minus (1 - gamma) h(p(k+i)), (N, J)."""
-        rhs = np.empty_like(h_new)
-        rhs[0] = data.keep * data.h0
-        rhs[1:] = data.keep * h_new[:-1]
-        return h_next - rhs
+        out = h_next.copy()
+        out[0] -= data.keep * data.h0
+        out[1:] -= data.keep * h_new[:-1]
+        return out
 
     def _tight(self, data, working, P_bar, h_bar, g, P_new, h_new, slack) -> bool:
         """Is the new plan a KKT point of the exact problem already?
@@ -332,7 +332,9 @@ class Controller:
             if self._previous_U is None:
                 U_init = np.zeros((self.N, 2))
             else:
-                U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
+                U_init = np.empty_like(self._previous_U)       # shifted, last input repeated
+                U_init[:-1] = self._previous_U[1:]
+                U_init[-1] = self._previous_U[-1]
         U_bar = np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
         X_bar = self.predict(x, U_bar)
         P_bar = X_bar[:, :2]
