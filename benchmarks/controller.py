@@ -31,6 +31,7 @@ import json
 import os
 import platform
 import sys
+import time
 from importlib import metadata
 from pathlib import Path
 
@@ -173,7 +174,10 @@ def benchmark_environment(name: str, thetas, rounds: int, reference_only: bool =
         for theta in thetas:
             gamma = gamma_of(env, theta)
             for key in order if r % 2 == 0 else order[::-1]:
-                results[theta][key].append(runners[key].run(gamma))
+                t0 = time.perf_counter()
+                run = runners[key].run(gamma)
+                run["episode_seconds"] = time.perf_counter() - t0   # the whole closed loop
+                results[theta][key].append(run)
 
     for theta in thetas:
         gamma = gamma_of(env, theta)
@@ -183,6 +187,7 @@ def benchmark_environment(name: str, thetas, rounds: int, reference_only: bool =
             first = runs[0]
             m = trajectory_metrics(env, first["states"], first["inputs"], gamma_vec, first.get("failed"))
             m["timing"] = timing([run["step_seconds"] for run in runs])
+            m["episode_ms_median"] = float(np.median([run["episode_seconds"] for run in runs]) * 1e3)
             m["repeatable"] = all(
                 len(run["states"]) == len(first["states"]) and np.allclose(run["states"], first["states"], atol=1e-9)
                 for run in runs
@@ -240,7 +245,7 @@ def print_report(report: dict) -> None:
     table = Table(title="ChatMPC controller vs IPOPT reference of the exact MPC-CBF problem", show_lines=False)
     cols = ["env", "θ vase/toy"]
     if has_ours:
-        cols += ["ours ms med/p90", "ref ms med/p90", "time ratio", "cost ours", "cost ref", "cost Δ",
+        cols += ["ours ms med/p90", "ref ms med/p90", "time ratio", "episode ms ours/ref", "cost ours", "cost ref", "cost Δ",
                  "max pos gap", "viol ours/ref", "SCP it med/max", "steps ours/ref", "goal ours/ref"]
     else:
         cols += ["ref ms med/p90", "cost ref", "viol ref", "steps ref", "goal ref"]
@@ -261,6 +266,7 @@ def print_report(report: dict) -> None:
                 f"{_fmt(ot['median_ms'], '.2f')}/{_fmt(ot['p90_ms'], '.2f')}",
                 ref_t,
                 f"{_fmt(cmp_['time_ratio'], '.2f')}×",
+                f"{ours['episode_ms_median']:.1f}/{ref['episode_ms_median']:.1f}",
                 f"{ours['cost']:.3f}",
                 f"{ref['cost']:.3f}",
                 f"{cmp_['cost_relative_difference']:+.1e}",
@@ -278,7 +284,8 @@ def print_report(report: dict) -> None:
     console.print(
         "time: wall time per closed-loop step (ours: the controller's step, all SCP iterations; "
         "reference: the IPOPT call(s)), median/p90 over all steps of all rounds; "
-        "time ratio = ours/reference (medians); cost Δ = (ours − ref)/ref; "
+        "time ratio = ours/reference (medians); episode ms = wall time of a whole closed-loop run, median over "
+        "rounds; cost Δ = (ours − ref)/ref; "
         "max pos gap = largest distance between the two position trajectories over their common steps."
     )
 
