@@ -43,6 +43,8 @@ ACTIVE_MARGIN = 1e-5
 # SCP stops once every active row's linearization gap ||p - p_bar||^2 is below
 # this (m^2): the plan is then a KKT point of the exact problem to about 1e-3 in u.
 GAP_TOLERANCE = 1e-7
+# Rows this close to active (units of h) start the next step's working set.
+WORKING_MARGIN = 1e-3
 
 
 @dataclass(frozen=True)
@@ -102,20 +104,24 @@ class Controller:
         J = len(self.centers)
         self.J = J
         self._prepare(N)
-        # Working set: the subproblem carries the barrier rows of only those
-        # obstacles that were active in the last plan.  The model depends only
-        # on how many obstacles it carries (their positions enter as parameter
-        # values), so one model per count is compiled, when first needed;
-        # count 0 is the problem without barrier rows.  The softened model
-        # (slack on every row of every obstacle) is the last resort.
+        # Working set: the subproblem carries only the barrier rows that were
+        # active in the last plan (shifted by one step); every other row must
+        # come out strictly inactive in the exact problem, or it joins and the
+        # subproblem is solved again.  Rows enter as parameter values, so a
+        # model depends only on how many rows it can hold: models are compiled
+        # for capacities 1, 2, 4, ... when first needed (unused places hold a
+        # row that is always satisfied), capacity 0 being the problem without
+        # barrier rows.  The softened model (slack on every row) is the last
+        # resort.  Rows with i = 0 involve no input (p(k+1) = p(k) + dt v(k)),
+        # so they are checked, not modelled.
+        self.M = (N - 1) * J                                             # cone rows i = 1..N-1
         self._models: dict[int, _Subproblem] = {}
-        self._working_index: dict[tuple, np.ndarray] = {}
         self.soft = self._build(N, J, "soft")
         if self.soft.direct is not None:       # rarely used, and its slack must be accurate
             self.soft.direct.settings.iterative_refinement_enable = True
-        self._model(J)
+        self._model(0)
         self._previous_U: np.ndarray | None = None
-        self._working: tuple = ()
+        self._working = np.zeros((N, J), bool)                           # rows (i, j); i = 0 unused
 
     # ------------------------------------------------------------------ model
     def _prepare(self, N: int) -> None:
@@ -138,6 +144,7 @@ class Controller:
         self._L = linear_cost @ self.Phi
         self._l0 = -linear_cost @ np.tile(self.x_goal, N)
         self._Phi_p = self.Phi.reshape(N, 4, 4)[:, :2, :]
+        self._Gamma_p = Gamma.reshape(N, 4, 2 * N)[:, :2, :]           # d p(k+1+i) / dU
         self._cone_obstacle = np.tile(np.arange(self.J), N - 1)             # obstacle of cone row
 
     def _build(self, N: int, J: int, kind: str) -> "_Subproblem":
@@ -187,16 +194,53 @@ class Controller:
         parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
         return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
 
-    def _model(self, count: int) -> "_Subproblem":
-        if count not in self._models:
-            self._models[count] = self._build(self.N, count, "hard" if count else "relaxed")
-        return self._models[count]
+    def _build_rows(self, capacity: int) -> "_Subproblem":
+        """The convexified subproblem for up to ``capacity`` barrier rows (i >= 1).
+
+        Row r reads  ||Z_r U + zoff_r||^2 <= G_r U + offset_r:  G_r U + offset_r is
+        the linearization of h_j(p(k+i+1)) around p_bar plus (1 - gamma) R^2, and
+        Z_r U + zoff_r = sqrt(1 - gamma) (p(k+i) - p_j), exact.  All of G, offset,
+        Z and zoff are parameters (products with U stay DPP).
+        """
+        N, C = self.N, capacity
+        U = cp.Variable(2 * N, name="U")
+        linear = cp.Parameter(2 * N, name="linear")
+        G = cp.Parameter((C, 2 * N), name="G")
+        offset = cp.Parameter(C, name="offset")
+        Z = cp.Parameter((2 * C, 2 * N), name="Z")
+        zoff = cp.Parameter(2 * C, name="zoff")
+        w = G @ U + offset
+        z = cp.reshape(Z @ U + zoff, (2, C), order="F")
+        constraints = [
+            U <= self.u_max,
+            U >= -self.u_max,
+            cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, C), order="F")]), axis=0),
+        ]
+        objective = cp.quad_form(U, self.H, assume_PSD=True) + linear @ U
+        problem = cp.Problem(cp.Minimize(objective), constraints)
+        assert problem.is_dcp(dpp=True)
+        parameters = {"linear": linear, "G": G, "offset": offset, "Z": Z, "zoff": zoff}
+        return _Subproblem(problem, U, None, parameters, direct=self.backend == "direct")
+
+    def _capacity(self, rows: int) -> int:
+        capacity = 1
+        while capacity < rows:
+            capacity *= 2
+        return min(capacity, self.M) if rows else 0
+
+    def _model(self, capacity: int) -> "_Subproblem":
+        if capacity not in self._models:
+            if capacity == 0:
+                self._models[0] = self._build(self.N, 0, "relaxed")
+            else:
+                self._models[capacity] = self._build_rows(capacity)
+        return self._models[capacity]
 
     # --------------------------------------------------------------- solving
     def reset(self) -> None:
         """Forget the warm start (call between episodes)."""
         self._previous_U = None
-        self._working = ()
+        self._working = np.zeros((self.N, self.J), bool)
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""
@@ -231,32 +275,16 @@ class Controller:
         diff = P[:, None, :] - self.centers
         return np.einsum("njd,njd->nj", diff, diff) - self.margins**2, 2.0 * diff
 
-    def _index(self, working: tuple) -> "_Working":
-        if working not in self._working_index:
-            w = np.array(working, dtype=int)
-            self._working_index[working] = _Working(
-                index=w,
-                cone=np.tile(w, self.N - 1),
-                margin2=self.margins[w] ** 2,
-                centers=self.centers[w],
-            )
-        return self._working_index[working]
-
-    def _parameter_values(self, data: "_StepData", working: tuple, P_bar, h_bar, g) -> dict:
-        """Parameter values for the working set's rows, linearized around P_bar (N, 2).
+    def _parameter_values(self, data: "_StepData", P_bar, h_bar, g) -> dict:
+        """The softened model's parameters: every row, linearized around P_bar.
 
         Values are given flat, in the column-major order of each parameter.
         """
-        ws = self._index(working)
-        w = ws.index
-        g = g[:, w]                                              # (N, k, 2)
-        keep = data.keep[w]
-        # h(p) >= h(p_bar) + g.(p - p_bar), with p = free + forced
-        c = h_bar[:, w] + np.einsum("njd,nd->nj", g, data.free - P_bar)
-        c[0] -= keep * data.h0[w]                                # row i = 0: constant rhs
-        c[1:] += keep * ws.margin2                               # rows i >= 1: (1-gamma) R^2
-        cone_root = data.root[ws.cone]                           # per cone row (i >= 1, j)
-        zoff = (data.free[:-1, None, :] - ws.centers).reshape(-1, 2) * cone_root[:, None]
+        c = h_bar + np.einsum("njd,nd->nj", g, data.free - P_bar)
+        c[0] -= data.keep * data.h0                              # row i = 0: constant rhs
+        c[1:] += data.keep * self.margins**2                     # rows i >= 1: (1-gamma) R^2
+        cone_root = np.tile(data.root, self.N - 1)               # per cone row (i >= 1, j)
+        zoff = (data.free[:-1, None, :] - self.centers).reshape(-1, 2) * cone_root[:, None]
         return {
             "linear": data.linear,
             "grad": g.reshape(-1),
@@ -265,21 +293,50 @@ class Controller:
             "zoff": zoff.reshape(-1),
         }
 
-    def _solve_subproblem(self, data, working: tuple, P_bar, h_bar, g):
-        """Inputs (N, 2), barrier slack (N, J) or None, and the working set used.
+    def _row_values(self, data: "_StepData", ri, rj, P_bar, h_bar, g, capacity: int) -> dict:
+        """Parameters of the row model for rows (ri, rj), linearized around P_bar."""
+        n, N = len(ri), self.N
+        G = np.zeros((capacity, 2 * N))
+        offset = np.ones(capacity)                               # unused places: 0 <= 1
+        Z = np.zeros((capacity, 2, 2 * N))
+        zoff = np.zeros((capacity, 2))
+        if n:
+            gr = g[ri, rj]                                       # gradient of h at p_bar(k+i+1)
+            G[:n] = np.einsum("rd,rdk->rk", gr, self._Gamma_p[ri])
+            offset[:n] = (
+                h_bar[ri, rj]
+                + np.einsum("rd,rd->r", gr, data.free[ri] - P_bar[ri])
+                + data.keep[rj] * self.margins[rj] ** 2
+            )
+            root = data.root[rj]
+            Z[:n] = root[:, None, None] * self._Gamma_p[ri - 1]
+            zoff[:n] = root[:, None] * (data.free[ri - 1] - self.centers[rj])
+        return {
+            "linear": data.linear,
+            "G": G.ravel(order="F"),
+            "offset": offset,
+            "Z": Z.reshape(2 * capacity, 2 * N).ravel(order="F"),
+            "zoff": zoff.reshape(-1),
+        }
 
-        The working set's hard subproblem first; when it has no solution (then
-        neither has the one with every obstacle, which has more rows), the
-        softened one with every obstacle.
+    def _solve_subproblem(self, data, working, P_bar, h_bar, g):
+        """Inputs (N, 2), barrier slack (N, J) or None, and the working rows used.
+
+        The working rows' hard subproblem first; when it has no solution (then
+        neither has the one with every row), the softened one with every row.
         """
-        everything = tuple(range(self.J))
-        if not working:
-            U = self._model(0).solve({"linear": data.linear})
+        ri, rj = np.nonzero(working)
+        capacity = self._capacity(len(ri))
+        model = self._model(capacity)
+        if capacity == 0:
+            U = model.solve({"linear": data.linear})
         else:
-            U = self._model(len(working)).solve(self._parameter_values(data, working, P_bar, h_bar, g))
+            U = model.solve(self._row_values(data, ri, rj, P_bar, h_bar, g, capacity))
         if U is not None:
             return U.reshape(self.N, 2), None, working
-        values = self._parameter_values(data, everything, P_bar, h_bar, g)
+        everything = np.ones((self.N, self.J), bool)
+        everything[0] = False
+        values = self._parameter_values(data, P_bar, h_bar, g)
         solution = self.soft.solve(values)
         if solution is None and self.soft.direct is not None:
             solution = self.soft.solve(values, fresh=True)       # a solver built anew from the data
@@ -302,25 +359,26 @@ class Controller:
         next-position term, linearized at P_bar, and in the rows left out, which
         the caller has checked to be strictly inactive.  Rows inactive at the
         solution carry no multiplier, so if every active row's next position
-        stayed at its linearization point (within the tolerance), the
-        subproblem's KKT conditions are the exact problem's, and one more
-        iteration would return the same plan.
+        stayed at its linearization point (the linearization of h is exact up
+        to ||p - p_bar||^2), the subproblem's KKT conditions are the exact
+        problem's, and one more iteration would return the same plan.
         """
-        w = self._index(working).index
+        ri, rj = np.nonzero(working)
+        if not len(ri):
+            return True
         step = P_new - P_bar
-        h_w = h_new[:, w]
-        residual = h_bar[:, w] + np.einsum("njd,nd->nj", g[:, w], step)    # linearized h(p(k+i+1))
-        keep = data.keep[w]
-        residual[0] -= keep * data.h0[w]
-        residual[1:] -= keep * h_w[:-1]
+        residual = (
+            h_bar[ri, rj]
+            + np.einsum("rd,rd->r", g[ri, rj], step[ri])         # linearized h(p(k+i+1))
+            - data.keep[rj] * h_new[ri - 1, rj]
+        )
         if slack is not None:
-            residual = residual + slack[:, w]
+            residual = residual + slack[ri, rj]
         active = residual <= ACTIVE_MARGIN
         if not active.any():
             return True
-        # the linearization of h at p_bar is exact up to ||p - p_bar||^2
-        gap = np.einsum("nd,nd->n", step, step)                  # (N,) per next position
-        return bool(np.max(gap[:, None] * active) <= self.gap_tolerance)
+        gap = np.einsum("rd,rd->r", step[ri], step[ri])
+        return bool(np.max(gap[active]) <= self.gap_tolerance)
 
     def step(self, x: np.ndarray, gamma: np.ndarray, U_init: np.ndarray | None = None) -> StepResult:
         """One MPC step from measured state x with per-obstacle barrier rates gamma."""
@@ -339,11 +397,10 @@ class Controller:
         X_bar = self.predict(x, U_bar)
         P_bar = X_bar[:, :2]
         h_bar, g = self._geometry(P_bar)
-        working = self._working
+        working = self._working.copy()
         slack, exact = None, None
-        converged, iterations, failed = False, 0, False
-        # each obstacle joins the working set at most once, hence the + J
-        for _ in range(self.max_iterations + self.J):
+        converged, iterations, failed, late_rounds = False, 0, False, 0
+        while iterations < self.max_iterations:
             iterations += 1
             U_new, slack, working = self._solve_subproblem(data, working, P_bar, h_bar, g)
             if U_new is None:
@@ -355,17 +412,18 @@ class Controller:
             P_new = X_new[:, :2]
             h_new, g_new = self._geometry(P_new)
             exact = self._barrier_residual(data, h_new, h_new)
-            # obstacles left out must be strictly inactive in the exact problem
-            outside = np.ones(self.J, bool)
-            outside[self._index(working).index] = False
-            late = outside & (np.min(exact, axis=0) <= ACTIVE_MARGIN)
+            # rows left out must be strictly inactive in the exact problem
+            late = (exact <= ACTIVE_MARGIN) & ~working
+            late[0] = False
             if late.any():
-                working = tuple(sorted(set(working) | set(np.flatnonzero(late).tolist())))
+                late_rounds += 1
+                working = working | late if late_rounds < 3 else np.ones_like(working)
+                working[0] = False
                 continue                                         # again, from the same P_bar
             # without barrier rows the plan is the relaxed optimum: it satisfies
             # every exact row, so it is the exact optimum
             done = (
-                not working
+                not working.any()
                 or float(np.max(np.abs(U_new - U_bar))) <= self.tolerance
                 or self._tight(data, working, P_bar, h_bar, g, P_new, h_new, slack)
             )
@@ -373,30 +431,27 @@ class Controller:
             if done:
                 converged = True
                 break
-            if iterations >= self.max_iterations:
-                break
         self._previous_U = U_bar
-        # next step starts with the obstacles whose rows are active now
+        violation = np.inf if failed else (0.0 if slack is None else float(np.max(slack)))
         if exact is not None:
-            self._working = tuple(np.flatnonzero(np.min(exact, axis=0) <= ACTIVE_MARGIN).tolist())
+            # rows i = 0 hold no input: a violated one is reported, not modelled
+            violation = max(violation, float(-np.min(exact[0])))
+            # next step starts with the rows active now, one step earlier
+            active = exact <= WORKING_MARGIN
+            nxt = np.zeros_like(self._working)
+            nxt[1:-1] = active[2:]
+            nxt[-1] |= active[-1]
+            self._working = nxt
         return StepResult(
             u=U_bar[0].copy(),
             U=U_bar,
             X=X_bar,
             cost=self.plan_cost(X_bar, U_bar),
-            violation=np.inf if failed else (0.0 if slack is None else float(np.max(slack))),
+            violation=max(violation, 0.0),
             iterations=iterations,
             seconds=time.perf_counter() - t0,
             converged=converged,
         )
-
-
-@dataclass(frozen=True)
-class _Working:
-    index: np.ndarray      # obstacles in the working set
-    cone: np.ndarray       # obstacle of each cone row (i >= 1)
-    margin2: np.ndarray
-    centers: np.ndarray
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from chatmpc_cli.environment import parse_environment
@@ -27,8 +27,7 @@ def feasible_environments(draw):
         if np.hypot(*position) <= margin + 0.05:       # goal (0, 0) inside a margin: unreachable
             continue
         obstacles.append({"type": kind, "position": position, "margin": margin})
-    if not obstacles:
-        obstacles = [{"type": "vase", "position": [start[0] / 2 + 0.7, start[1] / 2], "margin": 0.3}]
+    assume(obstacles)
     data = {
         "name": "random",
         "start": [start[0], start[1], 0.0, 0.0],
