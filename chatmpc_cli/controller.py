@@ -13,12 +13,23 @@ as a convex quadratic.  Each subproblem is a second-order cone program whose
 feasible set lies inside the true one, so every iterate is safe; iterating
 (sequential convex programming) converges to a KKT point of the exact problem.
 
-The subproblem is modelled once per environment in cvxpy with Parameters (DPP).
-Per SCP iteration only parameter values change; the compiled problem data are
-re-evaluated from cvxpy's parametrized program and handed straight to Clarabel
-(see ``_DirectClarabel``), avoiding cvxpy's per-solve overhead.  Barrier rows are
-softened with slack under an exact L1 penalty, so that when no safe input exists
-the controller still returns an input and reports the violation.
+How a step is solved, fast (see the README's "Controller speed"):
+
+- The subproblem is modelled in cvxpy with Parameters (DPP) in condensed form,
+  the inputs being the only decision.  Barrier rows enter as parameter values,
+  so one compiled model per row capacity serves any set of rows.  Solves do not
+  go through cvxpy: its compiled parameter-to-data map is evaluated directly
+  into a Clarabel solver built once (``_DirectClarabel``).
+- Only a working set of rows is modelled: those active in the last plan,
+  shifted by one step.  Every other row must come out strictly inactive in the
+  exact problem, or it joins and the subproblem is solved again; with no rows
+  at all this is the relaxed problem, whose optimum is then the exact one.
+- Iterations stop once every active row's linearization gap ||p - p_bar||^2 is
+  negligible: the plan is then a KKT point of the exact problem.
+- When the hard subproblem has no solution, every row is softened with slack
+  under an exact L1 penalty, so the controller still returns an input and
+  reports the violation.  Rows with i = 0 involve no input (p(k+1) = p(k) +
+  dt v(k)); they are checked, not modelled.
 """
 
 from __future__ import annotations
@@ -116,8 +127,8 @@ class Controller:
         # so they are checked, not modelled.
         self.M = (N - 1) * J                                             # cone rows i = 1..N-1
         self._models: dict[int, _Subproblem] = {}
-        self.soft = self._build(N, J, "soft")
-        if self.soft.direct is not None:       # rarely used, and its slack must be accurate
+        self.soft = self._build(self.M, soft=True) if self.M else None
+        if self.soft is not None and self.soft.direct is not None:  # rarely used; its slack must be accurate
             self.soft.direct.settings.iterative_refinement_enable = True
         self._model(0)
         self._previous_U: np.ndarray | None = None
@@ -145,82 +156,52 @@ class Controller:
         self._l0 = -linear_cost @ np.tile(self.x_goal, N)
         self._Phi_p = self.Phi.reshape(N, 4, 4)[:, :2, :]
         self._Gamma_p = Gamma.reshape(N, 4, 2 * N)[:, :2, :]           # d p(k+1+i) / dU
-        self._cone_obstacle = np.tile(np.arange(self.J), N - 1)             # obstacle of cone row
 
-    def _build(self, N: int, J: int, kind: str) -> "_Subproblem":
-        """The convexified subproblem in condensed form: the inputs are the decision.
-
-        Predicted states are affine in the inputs, x(k+i) = free_i + (Gamma U)_i,
-        where the free response free_i = A^i x(k) is computed outside the model
-        and enters only through parameter values; this keeps every product in
-        the model parameter x variable (DPP).  Barrier row r = i * J + j couples
-        p(k+i) and p(k+i+1).  Rows with i = 0 have the measured h_j(x(k)) on the
-        right and are linear; rows with i >= 1 are cones ||z_r||^2 <= w_r.
-        ``kind`` is "hard", "soft" (every row gets a slack under an exact L1
-        penalty) or "relaxed" (no barrier rows at all).
-        """
-        U = cp.Variable(2 * N, name="U")
-        linear = cp.Parameter(2 * N, name="linear")          # 2 Gamma' W (Phi x - x_goal)
-        grad = cp.Parameter((2, N * J), name="grad")        # gradient of h_j at p_bar(k+i+1)
-        offset = cp.Parameter(N * J, name="offset")         # constant part of each row
-        root = cp.Parameter((2, (N - 1) * J), nonneg=True, name="root")   # sqrt(1 - gamma_j)
-        zoff = cp.Parameter((2, (N - 1) * J), name="zoff")  # root * (free_i - p_j)
-
-        pos_rows = np.concatenate([[4 * i, 4 * i + 1] for i in range(N)])
-        forced = cp.reshape(self.Gamma[pos_rows] @ U, (2, N), order="F")  # forced response of p(k+1..k+N)
-        next_rep = forced @ np.kron(np.eye(N), np.ones((1, J)))          # p(k+i+1) for row (i, j)
-        lin = cp.sum(cp.multiply(grad, next_rep), axis=0) + offset
-        constraints = [U <= self.u_max, U >= -self.u_max]
-        objective = cp.quad_form(U, self.H, assume_PSD=True) + linear @ U
-        if kind == "relaxed":
-            return _Subproblem(cp.Problem(cp.Minimize(objective), constraints), U, None,
-                               {"linear": linear}, direct=self.backend == "direct")
-        slack = None
-        if kind == "soft":
-            slack = cp.Variable(N * J, name="slack")
-            lin = lin + slack
-            constraints.append(slack >= 0)
-            objective = objective + SLACK_PENALTY * cp.sum(slack)
-        constraints.append(lin[:J] >= 0)
-        if N > 1:
-            cur_rep = forced[:, : N - 1] @ np.kron(np.eye(N - 1), np.ones((1, J)))
-            z = cp.multiply(root, cur_rep) + zoff
-            w = lin[J:]
-            constraints.append(
-                cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, (N - 1) * J), order="F")]), axis=0)
-            )
-        problem = cp.Problem(cp.Minimize(objective), constraints)
-        assert problem.is_dcp(dpp=True)
-        parameters = {"linear": linear, "grad": grad, "offset": offset, "root": root, "zoff": zoff}
-        return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
-
-    def _build_rows(self, capacity: int) -> "_Subproblem":
+    def _build(self, capacity: int, soft: bool = False) -> "_Subproblem":
         """The convexified subproblem for up to ``capacity`` barrier rows (i >= 1).
 
-        Row r reads  ||Z_r U + zoff_r||^2 <= G_r U + offset_r:  G_r U + offset_r is
-        the linearization of h_j(p(k+i+1)) around p_bar plus (1 - gamma) R^2, and
-        Z_r U + zoff_r = sqrt(1 - gamma) (p(k+i) - p_j), exact.  All of G, offset,
-        Z and zoff are parameters (products with U stay DPP).
+        The inputs are the only decision (condensed form): predicted positions
+        are p(k+1+i) = free_i + Gamma_p[i] U, with the free response free_i
+        computed outside the model.  Row r, for obstacle j at horizon step i,
+        reads
+
+            ||Z_r U + zoff_r||^2  <=  G_r U + offset_r
+
+        where G_r U + offset_r is the linearization of h_j(p(k+i+1)) around the
+        previous iterate plus (1 - gamma) R^2, and Z_r U + zoff_r is
+        sqrt(1 - gamma) (p(k+i) - p_j): the right side is a lower bound of the
+        true term, the left side is exact, so the row is a second-order cone
+        inside the true constraint.  G, offset, Z and zoff are parameters
+        (products with U stay DPP), so the model fits any set of rows; places
+        left unused hold 0 <= 1.  With ``soft`` every row gets a slack under an
+        exact L1 penalty.  Capacity 0 is the problem without barrier rows.
         """
         N, C = self.N, capacity
         U = cp.Variable(2 * N, name="U")
-        linear = cp.Parameter(2 * N, name="linear")
-        G = cp.Parameter((C, 2 * N), name="G")
-        offset = cp.Parameter(C, name="offset")
-        Z = cp.Parameter((2 * C, 2 * N), name="Z")
-        zoff = cp.Parameter(2 * C, name="zoff")
-        w = G @ U + offset
-        z = cp.reshape(Z @ U + zoff, (2, C), order="F")
-        constraints = [
-            U <= self.u_max,
-            U >= -self.u_max,
-            cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, C), order="F")]), axis=0),
-        ]
+        linear = cp.Parameter(2 * N, name="linear")          # 2 Gamma' W (Phi x - x_goal)
+        constraints = [U <= self.u_max, U >= -self.u_max]
         objective = cp.quad_form(U, self.H, assume_PSD=True) + linear @ U
+        parameters = {"linear": linear}
+        slack = None
+        if C:
+            G = cp.Parameter((C, 2 * N), name="G")
+            offset = cp.Parameter(C, name="offset")
+            Z = cp.Parameter((2 * C, 2 * N), name="Z")
+            zoff = cp.Parameter(2 * C, name="zoff")
+            w = G @ U + offset
+            if soft:
+                slack = cp.Variable(C, name="slack")
+                w = w + slack
+                constraints.append(slack >= 0)
+                objective = objective + SLACK_PENALTY * cp.sum(slack)
+            z = cp.reshape(Z @ U + zoff, (2, C), order="F")
+            constraints.append(
+                cp.SOC(w + 1, cp.vstack([2 * z, cp.reshape(w - 1, (1, C), order="F")]), axis=0)
+            )
+            parameters.update(G=G, offset=offset, Z=Z, zoff=zoff)
         problem = cp.Problem(cp.Minimize(objective), constraints)
         assert problem.is_dcp(dpp=True)
-        parameters = {"linear": linear, "G": G, "offset": offset, "Z": Z, "zoff": zoff}
-        return _Subproblem(problem, U, None, parameters, direct=self.backend == "direct")
+        return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
 
     def _capacity(self, rows: int) -> int:
         capacity = 1
@@ -230,10 +211,7 @@ class Controller:
 
     def _model(self, capacity: int) -> "_Subproblem":
         if capacity not in self._models:
-            if capacity == 0:
-                self._models[0] = self._build(self.N, 0, "relaxed")
-            else:
-                self._models[capacity] = self._build_rows(capacity)
+            self._models[capacity] = self._build(capacity)
         return self._models[capacity]
 
     # --------------------------------------------------------------- solving
@@ -274,24 +252,6 @@ class Controller:
         """h_j and its gradient at predicted positions P (N, 2): (N, J) and (N, J, 2)."""
         diff = P[:, None, :] - self.centers
         return np.einsum("njd,njd->nj", diff, diff) - self.margins**2, 2.0 * diff
-
-    def _parameter_values(self, data: "_StepData", P_bar, h_bar, g) -> dict:
-        """The softened model's parameters: every row, linearized around P_bar.
-
-        Values are given flat, in the column-major order of each parameter.
-        """
-        c = h_bar + np.einsum("njd,nd->nj", g, data.free - P_bar)
-        c[0] -= data.keep * data.h0                              # row i = 0: constant rhs
-        c[1:] += data.keep * self.margins**2                     # rows i >= 1: (1-gamma) R^2
-        cone_root = np.tile(data.root, self.N - 1)               # per cone row (i >= 1, j)
-        zoff = (data.free[:-1, None, :] - self.centers).reshape(-1, 2) * cone_root[:, None]
-        return {
-            "linear": data.linear,
-            "grad": g.reshape(-1),
-            "offset": c.reshape(-1),
-            "root": np.repeat(cone_root, 2),
-            "zoff": zoff.reshape(-1),
-        }
 
     def _row_values(self, data: "_StepData", ri, rj, P_bar, h_bar, g, capacity: int) -> dict:
         """Parameters of the row model for rows (ri, rj), linearized around P_bar."""
@@ -336,14 +296,19 @@ class Controller:
             return U.reshape(self.N, 2), None, working
         everything = np.ones((self.N, self.J), bool)
         everything[0] = False
-        values = self._parameter_values(data, P_bar, h_bar, g)
+        if self.soft is None:
+            return None, None, everything
+        ri, rj = np.nonzero(everything)
+        values = self._row_values(data, ri, rj, P_bar, h_bar, g, self.M)
         solution = self.soft.solve(values)
         if solution is None and self.soft.direct is not None:
             solution = self.soft.solve(values, fresh=True)       # a solver built anew from the data
         if solution is None:
             return None, None, everything
-        U, slack = solution
-        return U.reshape(self.N, 2), np.maximum(slack, 0.0).reshape(self.N, self.J), everything
+        U, row_slack = solution
+        slack = np.zeros((self.N, self.J))
+        slack[ri, rj] = np.maximum(row_slack, 0.0)
+        return U.reshape(self.N, 2), slack, everything
 
     def _barrier_residual(self, data: "_StepData", h_next, h_new):
         """Rows' h(p(k+i+1)) (as given) minus (1 - gamma) h(p(k+i)), (N, J)."""

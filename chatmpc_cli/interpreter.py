@@ -31,7 +31,6 @@ loaded, never at import time of this module.
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 import os
 import re

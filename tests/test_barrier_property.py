@@ -43,13 +43,37 @@ def feasible_environments(draw):
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(feasible_environments())
 def test_h_stays_nonnegative_at_every_step(case):
+    """h >= 0 at every step, unless the controller reported that no safe input existed.
+
+    The horizon is finite: with a large gamma the robot may approach so fast that
+    it can no longer brake in time once the obstacle comes within the horizon (no
+    recursive feasibility).  Such a step must then be reported as a violation,
+    never pass silently.
+    """
     env, gamma = case
     episode = run_episode(env, gamma)
     g = env.gamma_vector(episode.gamma)
     h = np.stack([o.h(episode.states[:, :2]) for o in env.obstacles], axis=1)
-    assert np.all(h >= -1e-7), h.min()
-    safe_steps = episode.violation <= VIOLATION_TOLERANCE
+    violated = episode.violation > VIOLATION_TOLERANCE
+    reported_before = np.concatenate([[False], np.cumsum(violated) > 0])   # per state x(k)
+    assert np.all(h.min(axis=1)[~reported_before] >= -1e-7), h.min()
     # where no slack was needed the discrete barrier condition holds row by row
     rhs = (1 - g) * h[:-1]
-    assert np.all((h[1:] >= rhs - VIOLATION_TOLERANCE)[safe_steps])
+    assert np.all((h[1:] >= rhs - VIOLATION_TOLERANCE)[~violated])
     assert np.all(np.abs(episode.inputs) <= env.controller.u_max + 1e-7)
+
+
+def test_head_on_approach_with_gamma_one_reports_the_violation():
+    """Straight at an obstacle with gamma = 1: braking starts too late and is reported."""
+    env = parse_environment(
+        {"start": [0, -6, 0, 0], "goal": [0, 0], "obstacles": [{"type": "vase", "position": [0, -2], "margin": 1.0}],
+         "controller": {"max_steps": 40}},
+        source="<test>",
+    )
+    episode = run_episode(env, {"vase": 1.0})
+    h = env.obstacles[0].h(episode.states[:, :2])
+    assert h.min() < 0
+    first_inside = int(np.argmax(h < 0))
+    assert episode.violation[:first_inside].max() > VIOLATION_TOLERANCE
+    careful = run_episode(env, {"vase": 0.4})
+    assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.barrier_violations == 0

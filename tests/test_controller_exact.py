@@ -22,7 +22,7 @@ class ExactProblem:
 
     def __init__(self, env, x0, gamma):
         cfg = env.controller
-        self.N = N = cfg.horizon
+        self.N = cfg.horizon
         A, B = matrices(cfg.dt)
         self.A, self.B = A, B
         self.x0 = np.asarray(x0, float)
