@@ -66,7 +66,7 @@ class StepResult:
     U: np.ndarray            # u(k..k+N-1|k), shape (N, 2)
     X: np.ndarray            # x(k+1..k+N|k), shape (N, 4)
     cost: float              # J of the returned plan (without slack penalty)
-    violation: float         # largest barrier slack used (0 when the plan is safe)
+    violation: float         # largest barrier shortfall, units of h (0 when the plan is safe)
     iterations: int          # SCP iterations
     seconds: float           # wall time of the whole step
     converged: bool
@@ -127,9 +127,7 @@ class Controller:
         # so they are checked, not modelled.
         self.M = (N - 1) * J                                             # cone rows i = 1..N-1
         self._models: dict[int, _Subproblem] = {}
-        self.soft = self._build(self.M, soft=True) if self.M else None
-        if self.soft is not None and self.soft.direct is not None:  # rarely used; its slack must be accurate
-            self.soft.direct.settings.iterative_refinement_enable = True
+        self._soft: _Subproblem | None = None                           # compiled when first needed
         self._model(0)
         self._previous_U: np.ndarray | None = None
         self._working = np.zeros((N, J), bool)                           # rows (i, j); i = 0 unused
@@ -202,6 +200,13 @@ class Controller:
         problem = cp.Problem(cp.Minimize(objective), constraints)
         assert problem.is_dcp(dpp=True)
         return _Subproblem(problem, U, slack, parameters, direct=self.backend == "direct")
+
+    def _soft_model(self) -> "_Subproblem":
+        if self._soft is None:
+            self._soft = self._build(self.M, soft=True)
+            if self._soft.direct is not None:      # rarely used, and its slack must be accurate
+                self._soft.direct.settings.iterative_refinement_enable = True
+        return self._soft
 
     def _capacity(self, rows: int) -> int:
         capacity = 1
@@ -296,13 +301,14 @@ class Controller:
             return U.reshape(self.N, 2), None, working
         everything = np.ones((self.N, self.J), bool)
         everything[0] = False
-        if self.soft is None:
+        if not self.M:
             return None, None, everything
+        soft = self._soft_model()
         ri, rj = np.nonzero(everything)
         values = self._row_values(data, ri, rj, P_bar, h_bar, g, self.M)
-        solution = self.soft.solve(values)
-        if solution is None and self.soft.direct is not None:
-            solution = self.soft.solve(values, fresh=True)       # a solver built anew from the data
+        solution = soft.solve(values)
+        if solution is None and soft.direct is not None:
+            solution = soft.solve(values, fresh=True)            # a solver built anew from the data
         if solution is None:
             return None, None, everything
         U, row_slack = solution
