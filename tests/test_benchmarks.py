@@ -93,3 +93,14 @@ def test_cli_startup_smoke(tmp_path):
     for result in report["results"].values():
         assert result["ok"]
         assert {"median_s", "min_s", "samples"} <= set(result)
+
+
+def test_chat_turn_benchmark_smoke(tmp_path):
+    """Two timed chat turns with the real sentence model: the record lists each part of a turn."""
+    out = tmp_path / "turn.json"
+    result = _run("chat_turn.py", "--turns", "2", "--json", str(out))
+    assert result.returncode == 0, result.stderr[-2000:]
+    data = json.loads(out.read_text())
+    assert data["environment"] == "A" and data["turns"] == 2 and len(data["rows"]) == 2
+    for part in ("interpret", "episode", "pictures", "total"):
+        assert part in data["summary"]
