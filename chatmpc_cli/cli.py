@@ -7,7 +7,6 @@ Heavy imports (cvxpy, matplotlib, torch) happen inside the commands that need th
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 from typing import List, NoReturn, Optional
@@ -75,11 +74,9 @@ def _load_env(name: str):
 
 
 def _write_json(path: Path, payload: dict) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(payload, indent=1) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
+    from .files import write_atomic
+
+    write_atomic(Path(path), json.dumps(payload, indent=1) + "\n")
 
 
 def run_with_progress(env, gamma, controller=None, label: str = "Trial"):
@@ -142,10 +139,11 @@ def run(
 ) -> None:
     """Run one episode from start to goal and draw it."""
     from .environment import ConfigError
+    from .episode import gamma_for
 
     environment = _load_env(env)
     try:
-        gammas = _gamma(environment, parse_gamma_options(gamma))
+        gammas = gamma_for(environment, parse_gamma_options(gamma))
     except (UsageError, ConfigError) as exc:
         fail(str(exc))
     episode = run_with_progress(environment, gammas, label="Running")
@@ -240,12 +238,6 @@ def interpret(
         console.print(f"  [dim]{escape(result.note)}[/]", soft_wrap=True)
     if failed:
         raise typer.Exit(1)
-
-
-def _gamma(environment, values: dict[str, float]) -> dict[str, float]:
-    from .episode import gamma_for
-
-    return gamma_for(environment, values)
 
 
 def _slug(name: str) -> str:

@@ -235,11 +235,6 @@ class Controller:
             np.sum(err * err * self.Qd) + np.sum(U * U * self.Rd) + np.sum(err[-1] ** 2 * self.Pd)
         )
 
-    def h(self, positions: np.ndarray) -> np.ndarray:
-        """h_j at each position: (..., J)."""
-        d = positions[..., None, :] - self.centers
-        return np.sum(d * d, axis=-1) - self.margins**2
-
     def _step_data(self, x: np.ndarray, gamma: np.ndarray) -> "_StepData":
         """What stays fixed over the SCP iterations of one step."""
         keep = 1.0 - gamma                                       # (J,)

@@ -701,12 +701,10 @@ def _example_embeddings(embedder: Embedder, examples: list[tuple[str, str]], use
 
 def _save(path: Path, write) -> None:
     """Write a cache file atomically; a read-only cache folder is no reason to fail."""
+    from .files import write_atomic
+
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        with open(tmp, "wb") as f:
-            write(f)
-        os.replace(tmp, path)
+        write_atomic(path, write, durable=False)
     except OSError:
         pass
 

@@ -23,12 +23,3 @@ class Plant:
 
     def step(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         return self.A @ np.asarray(x, dtype=float) + self.B @ np.asarray(u, dtype=float)
-
-    def rollout(self, x0: np.ndarray, U: np.ndarray) -> np.ndarray:
-        """States x(1..N) reached from x0 under inputs U of shape (N, 2)."""
-        X = np.empty((len(U), 4))
-        x = np.asarray(x0, dtype=float)
-        for i, u in enumerate(U):
-            x = self.A @ x + self.B @ u
-            X[i] = x
-        return X

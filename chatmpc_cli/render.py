@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Sequence
 
@@ -27,12 +26,11 @@ def _pyplot():
 
 def _save(fig, path: Path) -> Path:
     """Write atomically: a reader never sees a half-written picture."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png")
-    os.replace(tmp, path)
-    return path
+    from .files import write_atomic
+
+    return write_atomic(
+        Path(path), lambda f: fig.savefig(f, dpi=130, bbox_inches="tight", format="png"), durable=False
+    )
 
 
 def trial_label(index: int, episode: Episode, prompt: str | None = None) -> str:
