@@ -1,0 +1,60 @@
+"""The interpreter A of ChatMPC: intent extractor f_int and parameter updater f_up.
+
+A prompt p becomes an update marker s in {-1, 0, +1}^q, one entry per obstacle
+type, and the parameter theta (one barrier rate gamma per type) is updated as
+theta <- pow(d, s) * theta (the paper's rule) or theta + d * s.
+
+    -1  keep further away / be more careful with that type (gamma shrinks)
+    +1  may come closer / be less careful (gamma grows)
+     0  not addressed
+
+How f_int works:
+
+1. Find where the prompt names an obstacle type of the environment (string
+   matching that tolerates plurals and small typos, see :func:`find_mentions`).
+2. Cut the prompt into clauses ("but", "and", ";", ",", ...) and give every
+   clause the types it talks about; a clause without a type ("it breaks
+   easily") belongs to its neighbour (:func:`split_units`).
+3. Replace each type name by a neutral placeholder, take the negation words
+   out (remembering that they were there), embed the clause with a
+   sentence-transformers model and classify the embedding as *away*, *closer*
+   or *none* with a classifier (logistic regression averaged with a
+   nearest-neighbour vote) trained on the example sentences in ``prompts/``
+   (:class:`IntentClassifier`).
+4. A clause classified with low confidence gives 0 and a note; so does a
+   prompt that names no known type.
+
+The modules, in the order a prompt meets them:
+
+    text.py         checks, words, negation
+    mentions.py     where the prompt names a type
+    clauses.py      one clause per type it is about
+    embedding.py    the sentence model (offline), caches
+    examples.py     the example sentences the classifier learns from
+    classifier.py   embeddings -> away / closer / none
+    extractor.py    f_int, and the Interpreter A = f_up o f_int
+    updater.py      f_up
+
+The heavy imports (torch, sentence_transformers) happen only when a model is
+loaded, never at import time of this package.
+"""
+
+from __future__ import annotations
+
+from ..resources import data_path
+from .classifier import _CLASSIFIERS, IntentClassifier, _example_embeddings, features
+from .clauses import Unit, split_units
+from .embedding import Embedder, ModelError, default_model_path, load_embedder
+from .examples import CLASSES, MARKER_OF_CLASS, load_examples, parse_marker
+from .extractor import CONFIDENCE_THRESHOLD, Clause, Intent, Interpretation, Interpreter
+from .mentions import Mention, find_mentions
+from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, strip_negation
+from .updater import MODES, update_theta
+
+__all__ = [
+    "CLASSES", "CONFIDENCE_THRESHOLD", "MARKER_OF_CLASS", "MAX_PROMPT_CHARS", "MODES", "PLACEHOLDER",
+    "Clause", "Embedder", "Intent", "IntentClassifier", "Interpretation", "Interpreter", "Mention",
+    "ModelError", "PromptError", "Unit", "check_prompt", "data_path", "default_model_path", "features",
+    "find_mentions", "load_embedder", "load_examples", "parse_marker", "split_units", "strip_negation",
+    "update_theta", "_CLASSIFIERS", "_example_embeddings",
+]

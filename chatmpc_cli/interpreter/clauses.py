@@ -1,0 +1,162 @@
+"""Cutting a prompt into clauses, each with the obstacle types it is about."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Sequence
+
+from .mentions import Mention, find_mentions
+from .text import PLACEHOLDER, _Token, _tokenize
+
+_HARD = re.compile(r"^[.!?;]+$")
+_SOFT_PUNCT = {",", ":", "\u2014", "\u2013", "-", "--", "(", ")", "\""}
+_SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "however", "yet",
+                "meanwhile", "also", "plus", "because", "since", "otherwise", "instead"}
+_CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "yet", "instead", "otherwise"}
+_COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
+                "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
+_COORD_LINKS = {"and", "or", "nor", ",", "&"}
+_BARE_WORDS = {"the", "a", "an", "both", "my", "your", "our", "his", "her", "its", "their", "this", "that",
+               "these", "those", "too", "also", "as", "well", "either", "neither", "nor", "of", "with",
+               "plus", "and", "or", "then", "please", "so", "for", "about", "to", "same", "goes"}
+
+
+@dataclass
+class _Segment:
+    sentence: int
+    start: int  # token range [start, end)
+    end: int
+    lead: str  # the conjunction or punctuation before it
+    types: list[str] = field(default_factory=list)
+    bare: bool = True
+
+
+@dataclass(frozen=True)
+class Unit:
+    """A clause (or a few clauses) about the same types, type names replaced by the placeholder."""
+
+    text: str
+    types: tuple[str, ...]
+    parts: tuple[str, ...]
+
+
+def split_units(text: str, types: Sequence[str]) -> tuple[list[Unit], list[Mention]]:
+    """Cut the prompt into clause units, each with the types it is about (in prompt order),
+    and return them with the mentions found."""
+    tokens = _tokenize(text)
+    mentions = find_mentions(text, types)
+    in_mention: dict[int, Mention] = {}
+    for m in mentions:
+        for k in range(m.start, m.end):
+            in_mention.setdefault(k, m)
+
+    # "the vase and the toy": a list of types is one noun phrase, not two clauses
+    no_split: set[int] = set()
+    spans = sorted({(m.start, m.end) for m in mentions})
+    for (s1, e1), (s2, e2) in zip(spans, spans[1:]):
+        between = [tokens[k].low for k in range(e1, s2)]
+        if between and all(w in _COORD_WORDS for w in between) and any(w in _COORD_LINKS for w in between):
+            no_split.update(range(e1, s2))
+
+    segments: list[_Segment] = []
+    sentence, start, lead = 0, 0, ""
+
+    def close(end: int, next_lead: str, hard: bool) -> None:
+        nonlocal start, lead, sentence
+        if end > start:
+            segments.append(_Segment(sentence, start, end, lead))
+        start, lead = end + 1, next_lead
+        if hard:
+            sentence += 1
+            lead = ""
+
+    for k, tok in enumerate(tokens):
+        if k in no_split or k in in_mention:
+            continue
+        if _HARD.match(tok.text):
+            close(k, "", hard=True)
+        elif tok.text in _SOFT_PUNCT or tok.low in _SPLIT_WORDS:
+            close(k, tok.low if tok.low in _SPLIT_WORDS else tok.text, False)
+    close(len(tokens), "", True)
+
+    for seg in segments:
+        for k in range(seg.start, seg.end):
+            m = in_mention.get(k)
+            if m is not None:
+                for mm in mentions:
+                    if (mm.start, mm.end) == (m.start, m.end) and mm.type not in seg.types:
+                        seg.types.append(mm.type)
+            elif tokens[k].low not in _BARE_WORDS and tokens[k].text not in _SOFT_PUNCT:
+                seg.bare = False
+
+    # a bare list of types borrows the predicate of its neighbour in the same sentence
+    content = [s for s in segments if not s.bare]
+    for seg in segments:
+        if not seg.bare or not seg.types:
+            continue
+        same = [c for c in content if c.sentence == seg.sentence]
+        before = [c for c in same if c.start < seg.start]
+        after = [c for c in same if c.start > seg.start]
+        host = before[-1] if before else after[0] if after else None
+        if host is None:
+            seg.bare = False
+            content.append(seg)
+            content.sort(key=lambda s: s.start)
+        else:
+            host.types.extend(t for t in seg.types if t not in host.types)
+
+    # every content segment joins a unit: its own if it names types, else a neighbour's
+    units: list[list[_Segment]] = []
+    pending: list[_Segment] = []
+    for idx, seg in enumerate(content):
+        if seg.types:
+            units.append(pending + [seg])
+            pending = []
+            continue
+        later_typed = [c for c in content[idx + 1:] if c.types]
+        next_same = later_typed and later_typed[0].sentence == seg.sentence
+        if not units or (seg.lead in _CONTRAST_WORDS and next_same):
+            pending.append(seg)
+        elif pending:
+            pending.append(seg)
+        else:
+            units[-1].append(seg)
+    if pending and units:
+        units[-1].extend(pending)
+
+    out: list[Unit] = []
+    for unit in units:
+        unit_types = tuple(t for t in types if any(t in s.types for s in unit))
+        pieces = tuple(p for p in (_placeholder_text(text, tokens, s, in_mention, no_split) for s in unit) if p)
+        out.append(Unit(", ".join(pieces), unit_types, pieces))
+    return out, mentions
+
+
+def _placeholder_text(
+    text: str, tokens: list[_Token], seg: _Segment, in_mention: dict[int, Mention], no_split: set[int]
+) -> str:
+    parts: list[str] = []
+    last_end = tokens[seg.start].start
+    k = seg.start
+    while k < seg.end:
+        tok = tokens[k]
+        parts.append(text[last_end:tok.start])
+        m = in_mention.get(k)
+        if m is not None:
+            parts.append(PLACEHOLDER)
+            k = max(m.end, k + 1)
+            # "the vase and the toy" reads as "the object"
+            while True:
+                j = k
+                while j < seg.end and j in no_split:
+                    j += 1
+                if not (j > k and j < seg.end and j in in_mention):
+                    break
+                k = max(in_mention[j].end, j + 1)
+            last_end = tokens[k - 1].end
+            continue
+        parts.append(tok.text)
+        last_end = tok.end
+        k += 1
+    return " ".join("".join(parts).split())

@@ -1,0 +1,163 @@
+"""Where a prompt names an obstacle type: whole names, plurals, typos, words for all obstacles."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+from .embedding import ModelError, default_model_path
+from .text import _plain, _tokenize
+
+# Words that name every obstacle at once.
+_GENERIC = [
+    ("everything",), ("every", "obstacle"), ("every", "object"), ("all", "obstacles"), ("all", "objects"),
+    ("all", "the", "obstacles"), ("all", "the", "objects"), ("all", "of", "them"), ("both", "of", "them"),
+    ("the", "obstacles"), ("obstacles",), ("any", "obstacle"), ("each", "obstacle"),
+]
+# Short function words never taken for a type on their own.
+_NEVER_PARTIAL = {"can", "the", "a", "an", "of", "in", "on", "at", "to", "and", "or", "is", "it", "big",
+                  "small", "old", "new", "red", "top", "box"}
+
+
+@dataclass(frozen=True)
+class Mention:
+    """Where a prompt names an obstacle type: token range [start, end) and the words used."""
+
+    type: str
+    start: int
+    end: int
+    text: str
+
+    @property
+    def exact(self) -> bool:
+        return _plain(self.text) in _surface_forms(self.type)
+
+
+def _plurals(word: str) -> set[str]:
+    forms = {word, word + "s", word + "es"}
+    if word.endswith("y") and len(word) > 2 and word[-2] not in "aeiou":
+        forms.add(word[:-1] + "ies")
+    if word.endswith("f"):
+        forms.add(word[:-1] + "ves")
+    return forms
+
+
+def _surface_forms(type_name: str) -> set[str]:
+    words = type_name.lower().split()
+    head = _plurals(words[-1])
+    return {" ".join(words[:-1] + [h]) for h in head} | ({"".join(words[:-1]) + h for h in head} if len(words) > 1 else set())
+
+
+_VOCAB: set[str] | None = None
+
+
+def _english_words() -> set[str]:
+    """Whole words of the default model's vocabulary: real words are never typos."""
+    global _VOCAB
+    if _VOCAB is None:
+        words: set[str] = set()
+        try:
+            vocab = default_model_path() / "vocab.txt"
+            for line in vocab.read_text(encoding="utf-8").splitlines():
+                if line.isalpha() and len(line) > 1:
+                    words.add(line)
+        except (OSError, ModelError):
+            pass
+        _VOCAB = words
+    return _VOCAB
+
+
+def _edit_distance(a: str, b: str, limit: int) -> int:
+    """Damerau-Levenshtein (optimal string alignment) distance, capped at limit + 1."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    prev2 = None
+    prev = list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        cur = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1] and prev2 is not None:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def _typo_budget(word: str) -> int:
+    return 0 if len(word) < 3 else 1 if len(word) < 8 else 2
+
+
+def _word_matches(token: str, word: str, fuzzy: bool) -> bool:
+    """Does one prompt word stand for one word of a type name (plural, typo)?"""
+    forms = _plurals(word)
+    if token in forms:
+        return True
+    if not fuzzy or not token.isalpha() or len(token) < 3 or token in _english_words():
+        return False
+    budget = _typo_budget(word)
+    return any(_edit_distance(token, f, budget) <= budget for f in (word, word + "s"))
+
+
+def find_mentions(text: str, types: Sequence[str]) -> list[Mention]:
+    """Where the text names each type: whole names, plurals, typos, a unique last word
+    of a multi-word name ("table" for "glass table"), and words for all obstacles."""
+    tokens = _tokenize(text)
+    lows = [t.low for t in tokens]
+    found: list[tuple[int, int, str, int]] = []  # start, end, type, quality (lower is better)
+    type_words = {t: t.lower().split() for t in types}
+    for t, words in type_words.items():
+        n = len(words)
+        for i in range(len(tokens)):
+            # the full name, word by word
+            if i + n <= len(tokens):
+                window = lows[i:i + n]
+                exact = [_word_matches(w, tw, fuzzy=False) for w, tw in zip(window, words)]
+                if all(exact):
+                    found.append((i, i + n, t, 0))
+                    continue
+                if n > 1 and any(exact):
+                    joined = " ".join(window)
+                    budget = _typo_budget(t)
+                    if _edit_distance(joined, t.lower(), budget) <= budget:
+                        found.append((i, i + n, t, 1))
+                        continue
+                if all(_word_matches(w, tw, fuzzy=True) for w, tw in zip(window, words)):
+                    found.append((i, i + n, t, 1))
+                    continue
+            if n > 1:
+                # written as one word ("trashcan"), or only one of its words ("the table")
+                if lows[i] in _surface_forms(t):
+                    found.append((i, i + 1, t, 0))
+                    continue
+                for k, tw in enumerate(words):
+                    if len(tw) < 4 or tw in _NEVER_PARTIAL:
+                        continue
+                    others = [o for o in types if o != t and tw in type_words[o]]
+                    if not others and _word_matches(lows[i], tw, fuzzy=(k == n - 1)):
+                        found.append((i, i + 1, t, 2))
+                        break
+    # keep the best, non-overlapping matches
+    found.sort(key=lambda f: (f[3], -(f[1] - f[0]), f[0]))
+    taken: set[int] = set()
+    mentions: list[Mention] = []
+    for start, end, t, _ in found:
+        if any(k in taken for k in range(start, end)):
+            continue
+        taken.update(range(start, end))
+        mentions.append(Mention(t, start, end, text[tokens[start].start:tokens[end - 1].end]))
+    for phrase in sorted(_GENERIC, key=len, reverse=True):
+        n = len(phrase)
+        for i in range(len(tokens) - n + 1):
+            if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
+                taken.update(range(i, i + n))
+                for t in types:
+                    mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end]))
+    mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
+    return mentions
+
+
+def _is_generic(text: str) -> bool:
+    return tuple(w.lower() for w in text.split()) in _GENERIC

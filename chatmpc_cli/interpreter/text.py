@@ -1,0 +1,78 @@
+"""Text of a prompt: checks, words, and negation."""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+MAX_PROMPT_CHARS = 10_000
+PLACEHOLDER = "object"
+
+
+class PromptError(ValueError):
+    """The prompt cannot be interpreted (empty, too long, control characters)."""
+
+
+_CONTROL_OK = {"\t"}
+
+
+def check_prompt(prompt: object) -> str:
+    """Return the prompt stripped, or raise PromptError with a one-line reason."""
+    if not isinstance(prompt, str):
+        raise PromptError(f"the prompt must be text, not {type(prompt).__name__}")
+    text = prompt.strip()
+    if not text:
+        raise PromptError("the prompt is empty")
+    if len(text) > MAX_PROMPT_CHARS:
+        raise PromptError(f"the prompt is too long ({len(text)} characters; at most {MAX_PROMPT_CHARS})")
+    for i, ch in enumerate(text):
+        if ch in _CONTROL_OK:
+            continue
+        if unicodedata.category(ch) in ("Cc", "Cs") or ch in "\u2028\u2029":
+            raise PromptError(f"the prompt contains a control character (U+{ord(ch):04X}) at position {i + 1}")
+    return text
+
+
+_TOKEN = re.compile(r"[^\W_]+(?:['\u2019][^\W_]+)?|[.!?;]+|[,:]|[\u2014\u2013]|-{1,2}|\S", re.UNICODE)
+
+
+
+@dataclass(frozen=True)
+class _Token:
+    text: str
+    low: str
+    start: int
+    end: int
+
+
+def _tokenize(text: str) -> list[_Token]:
+    return [_Token(m.group(), _plain(m.group()), m.start(), m.end()) for m in _TOKEN.finditer(text)]
+
+
+def _plain(word: str) -> str:
+    word = word.lower().replace("\u2019", "'")
+    if word.endswith("'s"):
+        word = word[:-2]
+    elif word.endswith("s'"):
+        word = word[:-1]
+    return word
+
+
+_NEG_DROP = re.compile(r"\b(?:do|does|did)\s+not\b|\b(?:don|doesn|didn)['\u2019]t\b|\bdont\b|\bnever\b|\bnot\b|\bno\b",
+                       re.IGNORECASE)
+_NEG_VERB = re.compile(r"\b(\w+?)n['\u2019]t\b", re.IGNORECASE)
+_NEG_IRREGULAR = {"wo": "will", "ca": "can", "sha": "shall"}
+
+
+def strip_negation(text: str) -> tuple[str, bool]:
+    """The clause without its negation words, and whether it had any.
+
+    The classifier sees the embedding of the affirmative clause together with
+    the fact that it was negated, so "don't go near" and "go near" are told
+    apart even where the sentence embedding hardly differs.
+    """
+    out, n1 = _NEG_DROP.subn(" ", text)
+    out, n2 = _NEG_VERB.subn(lambda m: _NEG_IRREGULAR.get(m.group(1).lower(), m.group(1)), out)
+    out = " ".join(out.split())
+    return (out or text), bool(n1 or n2)
