@@ -43,6 +43,7 @@ import scipy.sparse as sp
 
 from .environment import ConfigError, Environment
 from .plant import matrices
+from .theta import gamma_problem
 
 SLACK_PENALTY = 1e5
 # A barrier row counts as violated when its slack exceeds this, in units of h
@@ -73,14 +74,13 @@ class StepResult:
 
 
 def check_gamma(gamma: np.ndarray, names=None) -> np.ndarray:
-    """Barrier rates must lie in (0, 1]; above 1 the discrete barrier no longer keeps h >= 0."""
+    """Barrier rates must lie in theta's bounds (see chatmpc_cli.theta)."""
     gamma = np.asarray(gamma, dtype=float)
     for k, g in enumerate(gamma):
-        if not (np.isfinite(g) and 0.0 < g <= 1.0):
+        problem = gamma_problem(float(g))
+        if problem:
             label = f" for {names[k]}" if names is not None else ""
-            raise ConfigError(
-                f"gamma{label} must lie in (0, 1] (above 1 the barrier no longer keeps h >= 0); got {g:g}"
-            )
+            raise ConfigError(f"gamma{label} {problem}")
     return gamma
 
 

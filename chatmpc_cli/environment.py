@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from .resources import data_path
+from .theta import gamma_problem
 
 
 class ConfigError(ValueError):
@@ -225,12 +226,16 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
 
     def gamma_check(where, value):
         g = v.number(where, value, positive=True)
-        if g > 1:
-            v.fail(where, f"gamma must lie in (0, 1]; got {g:g}")
+        problem = gamma_problem(g)
+        if problem:
+            v.fail(where, f"gamma {problem}")
         return g
 
     def d_check(where, value):
-        return v.number(where, value, positive=True)
+        d = v.number(where, value, positive=True)
+        if d <= 1:
+            v.fail(where, f"the update constant d must be above 1 (gamma is multiplied or divided by it); got {d:g}")
+        return d
 
     return per_type("gamma0", DEFAULT_GAMMA, gamma_check), per_type(
         "update_constant", DEFAULT_UPDATE_CONSTANT, d_check

@@ -9,6 +9,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from ..theta import GAMMA_MIN
 from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
@@ -183,7 +184,7 @@ class Interpreter:
         theta: Mapping[str, float],
         update_constant: Mapping[str, float],
         mode: str = "multiplicative",
-        gamma_min: float = 0.01,
+        gamma_min: float = GAMMA_MIN,
     ) -> Interpretation:
         """f_up(f_int(prompt), theta): one step of the personalization loop."""
         missing = [t for t in self.types if t not in theta or t not in update_constant]

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from typing import Mapping
 
+from ..theta import GAMMA_MAX, GAMMA_MIN
+
 MODES = ("multiplicative", "additive")
 
 
@@ -13,13 +15,15 @@ def update_theta(
     marker: Mapping[str, int],
     update_constant: Mapping[str, float],
     mode: str = "multiplicative",
-    gamma_min: float = 0.01,
-    gamma_max: float = 1.0,
+    gamma_min: float = GAMMA_MIN,
+    gamma_max: float = GAMMA_MAX,
 ) -> tuple[dict[str, float], list[str]]:
     """f_up: theta <- pow(d, s) * theta (multiplicative) or theta + d * s (additive).
 
-    Each gamma stays within [gamma_min, gamma_max]; the notes say where a bound
-    stopped an update.  Types of theta missing from the marker are left alone.
+    Each gamma stays within [gamma_min, gamma_max], and a marker of -1 never
+    raises a gamma nor +1 lowers one, wherever it starts (even outside the
+    bounds); the notes say where a bound stopped an update.  Types of theta
+    missing from the marker are left alone.
     """
     if mode not in MODES:
         raise ValueError(f"unknown update mode {mode!r}; expected {' or '.join(MODES)}")
@@ -39,20 +43,17 @@ def update_theta(
             new[t] = gamma
             continue
         d = float(update_constant[t])
-        if not (math.isfinite(d) and d > 0):
-            raise ValueError(f"update constant for {t!r} must be positive; got {d:g}")
+        if not (math.isfinite(d) and d > (1 if mode == "multiplicative" else 0)):
+            need = "above 1 for the multiplicative rule" if mode == "multiplicative" else "positive"
+            raise ValueError(f"update constant for {t!r} must be {need}; got {d:g}")
         proposed = gamma * d**s if mode == "multiplicative" else gamma + d * s
-        if proposed < gamma_min:
-            if gamma <= gamma_min:
-                notes.append(f"{t}: gamma is already at its lower bound {gamma_min:g}, so it stays")
-            else:
-                notes.append(f"{t}: gamma would be {proposed:.4g}, held at the lower bound {gamma_min:g}")
-            proposed = max(min(gamma, gamma_max), gamma_min) if gamma <= gamma_min else gamma_min
-        elif proposed > gamma_max:
-            if gamma >= gamma_max:
-                notes.append(f"{t}: gamma is already at its upper bound {gamma_max:g}, so it stays")
-            else:
-                notes.append(f"{t}: gamma would be {proposed:.4g}, held at the upper bound {gamma_max:g}")
-            proposed = gamma_max if gamma < gamma_max else min(gamma, gamma_max)
-        new[t] = proposed
+        bounded = min(max(proposed, gamma_min), gamma_max)
+        value = min(gamma, bounded) if s < 0 else max(gamma, bounded)
+        bound, which = (gamma_min, "lower") if s < 0 else (gamma_max, "upper")
+        if value == gamma:
+            where = "at" if gamma == bound else "below" if s < 0 else "above"
+            notes.append(f"{t}: gamma {gamma:.4g} is already {where} its {which} bound {bound:g}, so it stays")
+        elif value != proposed:
+            notes.append(f"{t}: gamma would be {proposed:.4g}, held at the {which} bound {bound:g}")
+        new[t] = value
     return new, notes

@@ -1,0 +1,64 @@
+"""The parameter theta: one barrier rate gamma per obstacle type, and the rules every part shares.
+
+Every gamma of the product lies in [GAMMA_MIN, GAMMA_MAX]: environment files
+(``gamma0``), ``--gamma``, ``/set``, profiles and the parameter updater all
+check it here.  Above 1 the discrete barrier h(k+1) >= (1 - gamma) h(k) no
+longer keeps h >= 0; below GAMMA_MIN the robot would creep along so carefully
+that the goal is out of reach within any sensible number of steps.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+GAMMA_MIN = 0.01
+GAMMA_MAX = 1.0
+BOUNDS_TEXT = f"[{GAMMA_MIN:g}, {GAMMA_MAX:g}]"
+
+
+def gamma_problem(value: object) -> str | None:
+    """Why ``value`` is not a valid gamma (one line), or None when it is."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return f"must be a number in {BOUNDS_TEXT}; got {value!r}"
+    if not math.isfinite(value):
+        return f"must be a finite number in {BOUNDS_TEXT}; got {value}"
+    if not (GAMMA_MIN <= value <= GAMMA_MAX):
+        why = " (above 1 the barrier no longer keeps h >= 0)" if value > GAMMA_MAX else ""
+        return f"must lie in {BOUNDS_TEXT}{why}; got {_exact(float(value))}"
+    return None
+
+
+def _exact(value: float) -> str:
+    """The shortest text that gives back the number (1.0000001, not 1)."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+def split_assignment(text: str) -> tuple[str, str]:
+    """``"glass table = 0.3"`` -> ``("glass table", "0.3")``: TYPE=VALUE, where the
+    type may hold spaces (and '='), the value is what follows the last '='.
+    Raises ValueError when there is no '=' or no type."""
+    name, sep, value = str(text).rpartition("=")
+    name = " ".join(name.split())
+    if not sep or not name or not value.strip():
+        raise ValueError(f"{text.strip()!r}: expected TYPE=VALUE, for example vase=0.2")
+    return name, value.strip()
+
+
+def parse_number(text: str) -> float:
+    """A number as typed (``0.3``, ``1e-2``, ``3E-1``); raises ValueError naming the text."""
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise ValueError(f"{text!r} is not a number") from None
+    return value
+
+
+def match_type(name: str, types: Sequence[str]) -> str | None:
+    """The obstacle type ``name`` stands for, whatever its case and spacing; None if none."""
+    wanted = " ".join(str(name).split()).casefold()
+    for t in types:
+        if t.casefold() == wanted:
+            return t
+    return None
