@@ -26,7 +26,7 @@ careful) and, when θ changed, the robot drives again and the pictures are redra
 Commands:
   /help             this text
   /gamma            show θ
-  /set TYPE=VALUE   set one γ directly, VALUE in (0, 1]  (e.g. /set glass table=0.3)
+  /set TYPE=VALUE   set one γ directly, VALUE in [0.01, 1]  (e.g. /set glass table=0.3)
   /undo             back to θ before the last change
   /reset            θ back to its start values (gamma0)
   /env NAME|PATH    switch environment, keeping θ (e.g. /env B)
@@ -139,7 +139,8 @@ class Chat:
         if others:
             self.say("  other types: " + "  ".join(f"{escape(t)}={g:.4g}" for t, g in others.items()))
         if s.profile_path is not None:
-            self.say(f"  profile: {escape(str(s.profile_path))} ({len(s.history)} history entries)")
+            trials = sum(1 for h in s.history if h.trial is not None)
+            self.say(f"  profile: {escape(str(s.profile_path))} ({trials} trials)")
 
     # ---------------------------------------------------------------- actions
 
@@ -203,15 +204,17 @@ class Chat:
         return True
 
     def set(self, arg: str) -> None:
-        type_name, sep, number = arg.rpartition("=")
-        type_name = " ".join(type_name.split())
-        if not sep or not type_name or not number.strip():
+        from .theta import parse_number, split_assignment
+
+        try:
+            type_name, number = split_assignment(arg)
+        except ValueError:
             self.problem("usage: /set TYPE=VALUE, for example /set vase=0.3")
             return
         try:
-            value = float(number)
-        except ValueError:
-            self.problem(f"/set: {number.strip()!r} is not a number")
+            value = parse_number(number)
+        except ValueError as exc:
+            self.problem(f"/set: {exc}")
             return
         try:
             change = self.session.set_gamma(type_name, value)

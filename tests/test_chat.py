@@ -73,7 +73,7 @@ def test_chat_through_piped_input(tmp_path):
     assert "θ in A: vase=0.2  toy=0.8" in text                       # /gamma before /undo
     assert "unknown command /frobnicate" in text
     assert "no obstacle of type 'glass table'" in text
-    assert "gamma for vase must lie in (0, 1]; got 1.5" in text and "got 0" in text
+    assert "gamma for vase must lie in [0.01, 1] (above 1 the barrier no longer keeps h >= 0); got 1.5" in text and "got 0" in text
     assert "usage: /set TYPE=VALUE" in text
     assert text.count("empty prompt") == 2
     assert "no-such-place: no such environment file" in text and "staying in environment A" in text

@@ -167,7 +167,7 @@ def test_gamma_outside_unit_interval_is_rejected():
     from chatmpc_cli.controller import check_gamma
     from chatmpc_cli.environment import ConfigError
 
-    with pytest.raises(ConfigError, match=r"\(0, 1\]"):
+    with pytest.raises(ConfigError, match=r"\[0.01, 1\]"):
         check_gamma(np.array([0.4, 1.5]), names=("vase", "toy"))
     with pytest.raises(ConfigError):
         check_gamma(np.array([0.0, 0.5]))

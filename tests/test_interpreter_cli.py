@@ -65,12 +65,11 @@ def test_nothing_to_change_is_said_in_the_note():
     assert line["gamma_after"] == line["gamma_before"] and "no change" in line["note"]
 
 
-def test_additive_update_and_gamma_min():
-    result = invoke("--env", "A", "--json", "--update", "additive", "--gamma-min", "0.05",
-                    "Give the vase much more room.")
+def test_additive_update_stops_at_the_lower_bound():
+    result = invoke("--env", "A", "--json", "--update", "additive", "Give the vase much more room.")
     (line,) = json_lines(result.stdout)
-    assert line["gamma_after"]["vase"] == pytest.approx(0.05)
-    assert "lower bound 0.05" in line["note"]
+    assert line["gamma_after"]["vase"] == pytest.approx(0.01)
+    assert "lower bound 0.01" in line["note"]
 
 
 @pytest.mark.parametrize(
@@ -108,7 +107,6 @@ def test_a_folder_that_is_not_a_model_stops_at_once(tmp_path):
     "args, message",
     [
         (["--update", "exponential"], "--update 'exponential'"),
-        (["--gamma-min", "0"], "--gamma-min 0"),
         (["--env", "nowhere.yaml"], "no such environment file"),
     ],
 )

@@ -13,21 +13,13 @@ from pathlib import Path
 
 import pytest
 
-from chatmpc_cli import session as session_module
+from chatmpc_cli import files as files_module
 from chatmpc_cli.environment import ConfigError, load_environment
 from chatmpc_cli.interpreter import Interpretation, PromptError, check_prompt, update_theta
-from chatmpc_cli.session import (
-    PROFILE_FORMAT,
-    ProfileError,
-    PromptFileError,
-    Session,
-    SessionError,
-    markdown_report,
-    open_session,
-    read_profile,
-    read_prompt_file,
-    write_atomic,
-)
+from chatmpc_cli.files import write_atomic
+from chatmpc_cli.profile import PROFILE_FORMAT, ProfileError, read_profile
+from chatmpc_cli.replay import PromptFileError, markdown_report, read_prompt_file
+from chatmpc_cli.session import Session, SessionError, open_session
 from conftest import ROOT
 
 KITCHEN = ROOT / "tests" / "data" / "kitchen.yaml"
@@ -243,7 +235,7 @@ def test_a_corrupt_profile_is_moved_aside_and_a_fresh_one_started(env_a, tmp_pat
     assert str(backups[0]) in remarks[0]
     assert s.theta == {"vase": 0.4, "toy": 0.4} and not path.exists()
     s.save()
-    assert read_profile(path)["theta"] == {"vase": 0.4, "toy": 0.4}
+    assert read_profile(path).theta == {"vase": 0.4, "toy": 0.4}
 
 
 def test_profile_writes_are_atomic(env_a, tmp_path, monkeypatch):
@@ -255,7 +247,7 @@ def test_profile_writes_are_atomic(env_a, tmp_path, monkeypatch):
     def crash(*args):
         raise KeyboardInterrupt           # as if the user pressed Ctrl-C mid-write
 
-    monkeypatch.setattr(session_module.os, "fsync", crash)
+    monkeypatch.setattr(files_module.os, "fsync", crash)
     with pytest.raises(KeyboardInterrupt):
         s.prompt("Keep away from the vase.")
     monkeypatch.undo()
@@ -263,7 +255,7 @@ def test_profile_writes_are_atomic(env_a, tmp_path, monkeypatch):
     assert sorted(p.name for p in path.parent.iterdir()) == ["profile.json"]   # no temporary left
     json.loads(before)
 
-    monkeypatch.setattr(session_module.os, "replace", lambda *a: (_ for _ in ()).throw(OSError(28, "No space")))
+    monkeypatch.setattr(files_module.os, "replace", lambda *a: (_ for _ in ()).throw(OSError(28, "No space")))
     with pytest.raises(OSError):
         s.set_gamma("toy", 0.5)
     monkeypatch.undo()

@@ -1,0 +1,90 @@
+"""``chatmpc interpret``: what sentences do to theta, without running the robot."""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import List, Optional
+
+import typer
+
+from .common import ENV_HELP, MODEL_HELP, console, err_console, fail, load_env
+
+
+def interpret(
+    text: Optional[List[str]] = typer.Argument(
+        None, help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
+    ),
+    env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
+    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    update: str = typer.Option("multiplicative", "--update", help="Parameter updater: multiplicative or additive."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
+) -> None:
+    """Show how prompts change theta: the update marker and gamma before and after.
+
+    Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    """
+    from rich.markup import escape
+    from rich.table import Table
+
+    from ..interpreter import MODES, Interpreter, ModelError, PromptError
+
+    environment = load_env(env)
+    if update not in MODES:
+        fail(f"--update {update!r}: expected {' or '.join(MODES)}")
+    interpreter = Interpreter(environment.types, model=model)
+    try:
+        interpreter.load()
+    except ModelError as exc:
+        fail(str(exc))
+
+    def prompts():
+        if text:
+            for k, item in enumerate(text, 1):
+                yield f"prompt {k}", item, None
+            return
+        for k, raw in enumerate(sys.stdin.buffer, 1):
+            raw = raw.rstrip(b"\r\n")
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                yield f"line {k}", None, f"not valid UTF-8 (byte {exc.start + 1})"
+                continue
+            if line.strip():
+                yield f"line {k}", line, None
+
+    theta = {t: float(environment.gamma0[t]) for t in environment.types}
+    failed = 0
+    for where, prompt, problem in prompts():
+        if problem is None:
+            try:
+                result = interpreter.interpret(
+                    prompt, theta, environment.update_constant, mode=update
+                )
+            except PromptError as exc:
+                problem = str(exc)
+        if problem is not None:
+            failed += 1
+            err_console.print(f"[bold red]error:[/] {where}: {problem}", soft_wrap=True, markup=True)
+            continue
+        theta = dict(result.gamma_after)
+        if as_json:
+            sys.stdout.write(json.dumps(result.as_dict(), ensure_ascii=False) + "\n")
+            sys.stdout.flush()
+            continue
+        console.print(f"[bold]> {escape(result.prompt)}[/]", soft_wrap=True)
+        table = Table(show_edge=False, box=None, padding=(0, 2))
+        table.add_column("type")
+        table.add_column("marker", justify="right")
+        table.add_column("gamma before", justify="right")
+        table.add_column("gamma after", justify="right")
+        for t in environment.types:
+            s = result.marker[t]
+            shown = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
+            table.add_row(t, shown, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
+        console.print(table, markup=True)
+        console.print(f"  [dim]{escape(result.note)}[/]", soft_wrap=True)
+    if failed:
+        raise typer.Exit(1)
+
+
