@@ -28,6 +28,7 @@ class Obstacle:
     type: str
     position: tuple[float, float]
     margin: float
+    aliases: tuple[str, ...] = ()    # the user's other words for this type ("kitty" for cat)
 
     def clearance(self, positions: np.ndarray) -> np.ndarray:
         """Distance from each position (..., 2) to the margin circle (negative inside)."""
@@ -68,6 +69,15 @@ class Environment:
         return tuple(dict.fromkeys(o.type for o in self.obstacles))
 
     @property
+    def aliases(self) -> dict[str, tuple[str, ...]]:
+        """Other words for each type, from all its obstacles (types without any left out)."""
+        out: dict[str, tuple[str, ...]] = {}
+        for o in self.obstacles:
+            if o.aliases:
+                out[o.type] = tuple(dict.fromkeys(out.get(o.type, ()) + o.aliases))
+        return out
+
+    @property
     def x_goal(self) -> np.ndarray:
         return np.array([self.goal[0], self.goal[1], 0.0, 0.0])
 
@@ -80,7 +90,7 @@ DEFAULT_GAMMA = 0.4
 DEFAULT_UPDATE_CONSTANT = 2.0
 _TOP_KEYS = {"name", "start", "goal", "obstacles", "controller", "personalization"}
 _REQUIRED = ("start", "goal", "obstacles")
-_OBSTACLE_KEYS = {"type", "position", "margin"}
+_OBSTACLE_KEYS = {"type", "position", "margin", "aliases"}
 _PERSONALIZATION_KEYS = {"gamma0", "update_constant"}
 
 
@@ -151,7 +161,9 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
             v.fail(f"{where}.type", f"must be a non-empty word such as vase or toy; got {_kind(otype)}")
         position = v.vector(f"{where}.position", raw["position"], 2)
         margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True)
-        obstacles.append(Obstacle(" ".join(otype.split()), (position[0], position[1]), margin))
+        aliases = _aliases(v, f"{where}.aliases", raw.get("aliases", []))
+        obstacles.append(Obstacle(" ".join(otype.split()), (position[0], position[1]), margin, aliases))
+    _check_aliases(v, obstacles)
 
     controller = _controller(v, data.get("controller"))
     types = tuple(dict.fromkeys(o.type for o in obstacles))
@@ -176,6 +188,29 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
         update_constant=update_constant,
         source=source,
     )
+
+
+def _aliases(v: "_Validator", where: str, raw: Any) -> tuple[str, ...]:
+    if not isinstance(raw, list):
+        v.fail(where, f"must be a list of words such as [kitty, kitten]; got {_kind(raw)}")
+    out = []
+    for i, alias in enumerate(raw):
+        if not isinstance(alias, str) or not alias.strip():
+            v.fail(f"{where}[{i}]", f"must be a non-empty word; got {_kind(alias)}")
+        out.append(" ".join(alias.split()))
+    return tuple(dict.fromkeys(out))
+
+
+def _check_aliases(v: "_Validator", obstacles: list[Obstacle]) -> None:
+    """An alias names one type only: never another type, nor another type's alias."""
+    owner: dict[str, str] = {o.type.casefold(): o.type for o in obstacles}
+    for j, o in enumerate(obstacles):
+        for i, alias in enumerate(o.aliases):
+            key = alias.casefold()
+            other = owner.setdefault(key, o.type)
+            if other != o.type:
+                what = "the name of type" if other.casefold() == key else "already an alias of"
+                v.fail(f"obstacles[{j}].aliases[{i}]", f"{alias!r} is {what} {other!r}; an alias names one type")
 
 
 def _controller(v: "_Validator", raw: Any) -> ControllerConfig:
