@@ -42,19 +42,23 @@ loaded, never at import time of this package.
 from __future__ import annotations
 
 from ..resources import data_path
-from .classifier import _CLASSIFIERS, IntentClassifier, _example_embeddings, features
+from .classifier import _CLASSIFIERS, IntentClassifier, _example_embeddings, features, polarity_votes
 from .clauses import Unit, split_units
 from .embedding import Embedder, ModelError, default_model_path, load_embedder
-from .examples import CLASSES, MARKER_OF_CLASS, load_examples, parse_marker
-from .extractor import CONFIDENCE_THRESHOLD, Clause, Intent, Interpretation, Interpreter
+from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_examples, parse_marker
+from .extractor import Interpreter
 from .mentions import Mention, find_mentions
-from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, strip_negation
+from .nouns import ASK_SIMILARITY, MAP_SIMILARITY, NounMatcher
+from .polarity import Polarity, polarity
+from .reading import CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading
+from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, correct_spelling, strip_negation
 from .updater import MODES, update_theta
 
 __all__ = [
-    "CLASSES", "CONFIDENCE_THRESHOLD", "MARKER_OF_CLASS", "MAX_PROMPT_CHARS", "MODES", "PLACEHOLDER",
-    "Clause", "Embedder", "Intent", "IntentClassifier", "Interpretation", "Interpreter", "Mention",
-    "ModelError", "PromptError", "Unit", "check_prompt", "data_path", "default_model_path", "features",
-    "find_mentions", "load_embedder", "load_examples", "parse_marker", "split_units", "strip_negation",
-    "update_theta", "_CLASSIFIERS", "_example_embeddings",
+    "ASK_SIMILARITY", "CLASSES", "CONFIDENCE_THRESHOLD", "MAP_SIMILARITY", "MARGIN_THRESHOLD", "MARKER_OF_CLASS",
+    "MAX_PROMPT_CHARS", "MODES", "PLACEHOLDER", "Clause", "Embedder", "Intent", "IntentClassifier",
+    "Interpretation", "Interpreter", "Mention", "ModelError", "NounMatcher", "Polarity", "PromptError", "Reading",
+    "Unit", "check_prompt", "correct_spelling", "data_path", "default_model_path", "example_words", "features",
+    "find_mentions", "load_embedder", "load_examples", "parse_marker", "polarity", "polarity_votes",
+    "split_units", "strip_negation", "update_theta", "_CLASSIFIERS", "_example_embeddings",
 ]

@@ -1,4 +1,20 @@
-"""The embedding classifier: sentence embeddings of clauses -> away / closer / none."""
+"""The classifier: clauses -> probabilities of away / closer / none.
+
+Two experts, multiplied (a product of experts) and renormalised:
+
+* the embedding head: a scikit-learn LogisticRegression on the sentence
+  embedding of the clause with its negation words taken out, in a block for
+  plain or for negated clauses, plus the negation flag (as setfit's
+  ``SetFitModel(model_body, model_head=LogisticRegression)``, the body frozen);
+* the polarity layer (``polarity.py``): when the clause's distance, care or
+  contact words point one way, that class gets ``POLARITY_WEIGHT`` and the two
+  others share the rest.
+
+When the two disagree the product is split between two readings and the
+interpreter asks (``extractor.py``).  The head is trained on the example
+sentences at first start (about a second) and cached on disk with the
+examples' embeddings, keyed by the model and the examples.
+"""
 
 from __future__ import annotations
 
@@ -9,9 +25,12 @@ import numpy as np
 
 from .embedding import Embedder, _cache_dir, _save
 from .examples import CLASSES, _examples_digest
+from .polarity import polarity
 from .text import strip_negation
 
-_CACHE_VERSION = "3"
+_CACHE_VERSION = "4"
+POLARITY_WEIGHT = 0.9     # the polarity vote's share for the class it names
+HEAD_C = 3.0              # inverse L2 strength of the logistic regression
 
 
 def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:
@@ -38,73 +57,60 @@ def _example_embeddings(embedder: Embedder, examples: list[tuple[str, str]], use
 
 
 def features(embeddings: np.ndarray, negated: Sequence[bool]) -> np.ndarray:
-    """Classifier input: the embedding of the affirmative clause in the block for
-    plain or for negated clauses, plus the negation flag."""
+    """Head input: the embedding of the affirmative clause in the block for plain
+    or for negated clauses, plus the negation flag."""
     E = np.asarray(embeddings, dtype=np.float64)
     n = np.asarray(negated, dtype=np.float64)[:, None]
     return np.hstack([E * (1.0 - n), E * n, n])
 
 
-class IntentClassifier:
-    """Sentence-embedding classifier: the average of a multinomial logistic regression
-    (L2-regularised, classes balanced) and a k-nearest-neighbour vote among the
-    example clauses of the same polarity (negated or not)."""
+def polarity_votes(texts: Sequence[str], weight: float = POLARITY_WEIGHT) -> np.ndarray:
+    """The polarity layer as probabilities (rows in CLASSES order); uniform where it has no vote."""
+    V = np.full((len(texts), len(CLASSES)), 1.0 / len(CLASSES))
+    for i, text in enumerate(texts):
+        sign = polarity(text).sign
+        if sign:
+            V[i] = (1.0 - weight) / (len(CLASSES) - 1)
+            V[i, CLASSES.index("away" if sign < 0 else "closer")] = weight
+    return V
 
-    def __init__(self, l2: float = 3e-5, k: int = 7, classes: Sequence[str] = CLASSES):
-        self.l2 = l2
-        self.k = k
+
+class IntentClassifier:
+    """The embedding head (scikit-learn) times the polarity vote."""
+
+    def __init__(self, C: float = HEAD_C, weight: float = POLARITY_WEIGHT, classes: Sequence[str] = CLASSES):
         self.classes = tuple(classes)
-        self.W: np.ndarray | None = None
-        self.b: np.ndarray | None = None
-        self._X: np.ndarray | None = None
-        self._Y: np.ndarray | None = None
+        self.C = C
+        self.weight = weight
+        self.coef: np.ndarray | None = None
+        self.intercept: np.ndarray | None = None
 
     def fit(self, X: np.ndarray, labels: Sequence[str]) -> "IntentClassifier":
-        from scipy.optimize import minimize
+        from sklearn.linear_model import LogisticRegression   # only to train: a cached head needs numpy alone
 
-        X = np.asarray(X, dtype=np.float64)
         y = np.array([self.classes.index(label) for label in labels])
-        n, dim = X.shape
-        k = len(self.classes)
-        Y = np.eye(k)[y]
-        counts = Y.sum(axis=0)
-        weights = (n / (k * np.maximum(counts, 1)))[y]  # balance the classes
+        head = LogisticRegression(C=self.C, class_weight="balanced", max_iter=3000).fit(np.asarray(X, float), y)
+        return self.set_weights(head.coef_, head.intercept_)
 
-        def loss(params):
-            W = params[: dim * k].reshape(dim, k)
-            b = params[dim * k:]
-            Z = X @ W + b
-            Z -= Z.max(axis=1, keepdims=True)
-            P = np.exp(Z)
-            P /= P.sum(axis=1, keepdims=True)
-            ll = -np.sum(weights * np.log(np.maximum(np.sum(P * Y, axis=1), 1e-300))) / n
-            G = (P - Y) * weights[:, None] / n
-            gW = X.T @ G + self.l2 * W
-            gb = G.sum(axis=0)
-            return ll + 0.5 * self.l2 * np.sum(W * W), np.concatenate([gW.ravel(), gb])
-
-        res = minimize(loss, np.zeros(dim * k + k), jac=True, method="L-BFGS-B", options={"maxiter": 500})
-        self.W = res.x[: dim * k].reshape(dim, k)
-        self.b = res.x[dim * k:]
-        self._X, self._Y = X, Y
+    def set_weights(self, coef: np.ndarray, intercept: np.ndarray) -> "IntentClassifier":
+        """A head trained before (read from the cache)."""
+        self.coef = np.asarray(coef, dtype=np.float64)
+        self.intercept = np.asarray(intercept, dtype=np.float64)
         return self
 
-    def predict_proba(self, X: np.ndarray) -> np.ndarray:
-        if self.W is None or self._X is None or self._Y is None:
+    def head_proba(self, X: np.ndarray) -> np.ndarray:
+        """The multinomial logistic regression's probabilities (sklearn's predict_proba)."""
+        if self.coef is None or self.intercept is None:
             raise RuntimeError("the classifier is not trained")
-        X = np.asarray(X, dtype=np.float64)
-        Z = X @ self.W + self.b
+        Z = np.asarray(X, dtype=np.float64) @ self.coef.T + self.intercept
         Z -= Z.max(axis=1, keepdims=True)
         P = np.exp(Z)
-        P /= P.sum(axis=1, keepdims=True)
-        # neighbours: cosine similarity of the embedding blocks (zero across polarities),
-        # examples of the same polarity first
-        same = X[:, -1:] == self._X[:, -1][None, :]
-        S = X[:, :-1] @ self._X[:, :-1].T + 10.0 * same
-        k = min(self.k, S.shape[1])
-        nearest = np.argpartition(-S, k - 1, axis=1)[:, :k]
-        votes = self._Y[nearest].mean(axis=1)
-        return 0.5 * P + 0.5 * votes
+        return P / P.sum(axis=1, keepdims=True)
+
+    def predict_proba(self, X: np.ndarray, texts: Sequence[str]) -> np.ndarray:
+        """Class probabilities of clauses: their head input X and their text (for the polarity vote)."""
+        P = self.head_proba(X) * polarity_votes(texts, self.weight)
+        return P / P.sum(axis=1, keepdims=True)
 
 
 _CLASSIFIERS: dict[tuple[str, str], IntentClassifier] = {}
@@ -115,19 +121,18 @@ def _trained_classifier(embedder: Embedder, examples: list[tuple[str, str]]) -> 
     clf = _CLASSIFIERS.get(key)
     if clf is not None:
         return clf
-    E = _example_embeddings(embedder, examples)
-    X = features(E, [strip_negation(t)[1] for t, _ in examples])
-    labels = [label for _, label in examples]
     path = _cache_dir() / f"classifier-{_cache_key(embedder, examples)}.npz"
     clf = IntentClassifier()
     try:
         with np.load(path, allow_pickle=False) as saved:
-            clf.W, clf.b = saved["W"], saved["b"]
-        if clf.W.shape != (X.shape[1], len(CLASSES)):
+            coef, intercept = saved["coef"], saved["intercept"]
+        if coef.ndim != 2 or coef.shape[0] != len(CLASSES) or intercept.shape != (len(CLASSES),):
             raise ValueError("stale")
-        clf._X, clf._Y = X, np.eye(len(CLASSES))[[CLASSES.index(label) for label in labels]]
+        clf.set_weights(coef, intercept)
     except (OSError, ValueError, KeyError):
-        clf.fit(X, labels)
-        _save(path, lambda f: np.savez(f, W=clf.W, b=clf.b))
+        E = _example_embeddings(embedder, examples)
+        X = features(E, [strip_negation(t)[1] for t, _ in examples])
+        clf.fit(X, [label for _, label in examples])
+        _save(path, lambda f: np.savez(f, coef=clf.coef, intercept=clf.intercept))
     _CLASSIFIERS[key] = clf
     return clf

@@ -41,11 +41,12 @@ class Unit:
     parts: tuple[str, ...]
 
 
-def split_units(text: str, types: Sequence[str]) -> tuple[list[Unit], list[Mention]]:
+def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | None = None
+                ) -> tuple[list[Unit], list[Mention]]:
     """Cut the prompt into clause units, each with the types it is about (in prompt order),
-    and return them with the mentions found."""
+    and return them with the mentions (found by :func:`find_mentions` unless given)."""
     tokens = _tokenize(text)
-    mentions = find_mentions(text, types)
+    mentions = find_mentions(text, types) if mentions is None else sorted(mentions, key=lambda m: m.start)
     in_mention: dict[int, Mention] = {}
     for m in mentions:
         for k in range(m.start, m.end):

@@ -77,6 +77,17 @@ def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
     return examples
 
 
+def example_words(examples: list[tuple[str, str]]) -> dict[str, int]:
+    """The words of the example sentences with their counts (lower case): the
+    vocabulary spelling is corrected towards, and words that never name a type."""
+    counts: dict[str, int] = {}
+    for text, _ in examples:
+        for word in re.findall(r"[a-z]+", text.lower()):
+            if word != PLACEHOLDER:
+                counts[word] = counts.get(word, 0) + 1
+    return counts
+
+
 def _examples_digest(examples: list[tuple[str, str]]) -> str:
     h = hashlib.sha256()
     for text, label in examples:

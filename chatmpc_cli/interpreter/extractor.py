@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -13,64 +12,26 @@ from ..theta import GAMMA_MIN
 from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
-from .examples import CLASSES, MARKER_OF_CLASS, load_examples
-from .mentions import _is_generic
-from .text import check_prompt, strip_negation
+from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_examples
+from .mentions import Mention, _english_words, find_mentions
+from .nouns import MAP_SIMILARITY, NounMatcher, noun_candidates
+from .polarity import comparative, ellipsis
+from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, alternatives,
+                      below, direction, question)
+from .text import check_prompt, correct_spelling, strip_negation
 from .updater import update_theta
 
-CONFIDENCE_THRESHOLD = 0.5
-
-
-@dataclass(frozen=True)
-class Clause:
-    """One piece of the prompt about some types, as classified."""
-
-    text: str
-    types: tuple[str, ...]
-    label: str = "none"
-    confidence: float = 0.0
-
-
-@dataclass(frozen=True)
-class Intent:
-    """Output of f_int: the update marker and a note explaining it."""
-
-    prompt: str
-    marker: Mapping[str, int]
-    note: str
-    clauses: tuple[Clause, ...] = ()
-
-
-@dataclass(frozen=True)
-class Interpretation:
-    """One step of the personalization loop: marker and theta before/after."""
-
-    prompt: str
-    marker: Mapping[str, int]
-    gamma_before: Mapping[str, float]
-    gamma_after: Mapping[str, float]
-    note: str
-
-    def as_dict(self) -> dict:
-        return {
-            "prompt": self.prompt,
-            "marker": dict(self.marker),
-            "gamma_before": dict(self.gamma_before),
-            "gamma_after": dict(self.gamma_after),
-            "note": self.note,
-        }
-
-
-_DIRECTION = {-1: "keep further away", +1: "may come closer"}
+_WISH = [CLASSES.index("away"), CLASSES.index("closer")]
 
 
 class Interpreter:
     """f_int and f_up for the obstacle types of one environment.
 
-    The sentence model is loaded lazily, once per process, on the first prompt
-    (or by :meth:`load`); switching to other types reuses it.  ``embedder`` is
-    any object with ``name``, ``identity`` and ``encode(sentences) -> array``
-    to use instead of a sentence-transformers model.
+    ``aliases`` maps a type to the user's other words for it (from the
+    environment file).  The sentence model is loaded lazily, once per process,
+    on the first prompt (or by :meth:`load`); switching to other types reuses
+    it.  ``embedder`` is any object with ``name``, ``identity`` and
+    ``encode(sentences) -> array`` to use instead of a sentence-transformers model.
     """
 
     def __init__(
@@ -80,6 +41,8 @@ class Interpreter:
         threshold: float = CONFIDENCE_THRESHOLD,
         examples: Path | None = None,
         embedder: "Embedder | None" = None,
+        aliases: Mapping[str, Sequence[str]] | None = None,
+        margin: float = MARGIN_THRESHOLD,
     ):
         types = tuple(" ".join(str(t).split()) for t in types)
         if not types or any(not t for t in types):
@@ -87,11 +50,15 @@ class Interpreter:
         if len(set(t.lower() for t in types)) != len(types):
             raise ValueError(f"obstacle types repeat: {', '.join(types)}")
         self.types = types
+        self.aliases = {t: tuple(a) for t, a in (aliases or {}).items() if t in types and a}
         self.model = model
         self.threshold = float(threshold)
+        self.margin = float(margin)
         self._examples_folder = examples
         self._embedder: Embedder | None = embedder
         self._classifier: IntentClassifier | None = None
+        self._words: dict[str, int] = {}
+        self._nouns: NounMatcher | None = None
 
     def load(self) -> "Interpreter":
         """Load the model and train the classifier now (otherwise on first use)."""
@@ -100,12 +67,16 @@ class Interpreter:
             examples = load_examples(self._examples_folder)
             self._classifier = _trained_classifier(embedder, examples)
             self._embedder = embedder
+            self._words = example_words(examples)
+        if self._nouns is None:
+            self._nouns = NounMatcher(self._embedder.encode, self.types)
         return self
 
-    def with_types(self, types: Sequence[str]) -> "Interpreter":
-        """The same model and classifier for another environment's types."""
-        other = Interpreter(types, self.model, self.threshold, self._examples_folder, self._embedder)
-        other._embedder, other._classifier = self._embedder, self._classifier
+    def with_types(self, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None) -> "Interpreter":
+        """The same model and classifier for another environment's types (and aliases)."""
+        other = Interpreter(types, self.model, self.threshold, self._examples_folder, self._embedder, aliases,
+                            self.margin)
+        other._classifier, other._words = self._classifier, self._words
         return other
 
     def classify(self, texts: Sequence[str]) -> np.ndarray:
@@ -114,14 +85,15 @@ class Interpreter:
         assert self._embedder is not None and self._classifier is not None
         if not texts:
             return np.zeros((0, len(CLASSES)))
+        texts = [correct_spelling(t, self._words, _english_words()) for t in texts]
         stripped = [strip_negation(t) for t in texts]
         E = self._embedder.encode([t for t, _ in stripped])
-        return self._classifier.predict_proba(features(E, [n for _, n in stripped]))
+        return self._classifier.predict_proba(features(E, [n for _, n in stripped]), texts)
 
-    def _classify_units(self, units: Sequence[Unit]) -> list[tuple[str, float]]:
-        """Class and confidence per unit: the unit as a whole, or the one of its
-        clauses that asks most clearly for a change ("the vase is an heirloom,
-        give it room")."""
+    def _classify_units(self, units: Sequence[Unit]) -> list[np.ndarray]:
+        """Class probabilities per unit: the unit as a whole, or the one of its clauses
+        that asks most clearly for a change ("the vase is an heirloom, give it room");
+        a clause that leaves out its verb ("..., the sofa less") reads the one before it."""
         texts: list[str] = []
         spans = []
         for u in units:
@@ -129,54 +101,85 @@ class Interpreter:
             spans.append((len(texts), len(texts) + len(cands)))
             texts.extend(cands)
         P = self.classify(texts)
-        wish = [CLASSES.index("away"), CLASSES.index("closer")]
-        out = []
-        for a, b in spans:
+        out: list[np.ndarray] = []
+        for k, (a, b) in enumerate(spans):
             block = P[a:b]
-            row = block[int(np.argmax(block[:, wish].max(axis=1)))] if b - a > 1 else block[0]
-            k = int(np.argmax(row))
-            out.append((CLASSES[k], float(row[k])))
+            row = block[int(np.argmax(block[:, _WISH].max(axis=1)))] if b - a > 1 else block[0]
+            how = ellipsis(units[k].text) if k else None
+            if how is not None and out:
+                row = _borrowed(out[-1], how, comparative(units[k - 1].text))
+            out.append(row)
         return out
 
+    def _mentions(self, text: str) -> list[Mention]:
+        mentions = find_mentions(text, self.types, self.aliases)
+        if self._nouns is not None:
+            mentions += self._nouns.mentions(text, mentions, self._words)
+        return mentions
+
     def extract(self, prompt: str) -> Intent:
-        """f_int: the update marker of a prompt, with a note saying why."""
+        """f_int: the update marker of a prompt, with a note saying why, its confidence,
+        the other readings, and the question to ask when it is unsure."""
         text = check_prompt(prompt)
-        units, mentions = split_units(text, self.types)
+        self.load()
+        mentions = self._mentions(text)
+        units, mentions = split_units(text, self.types, mentions)
         marker = {t: 0 for t in self.types}
-        names = ", ".join(self.types)
         if not units:
-            note = f"no change: the prompt names none of the obstacle types here ({names})"
-            return Intent(text, marker, note, ())
-        results = self._classify_units(units)
-        clauses = []
-        decided: dict[str, tuple[int, float]] = {}
-        unsure: dict[str, float] = {}
-        silent: set[str] = set()
-        for unit, (label, conf) in zip(units, results):
+            return Intent(text, marker, self._no_type_note(text, mentions))
+        rows = self._classify_units(units)
+        clauses, choices = [], []
+        decided: dict[str, int] = {}
+        weakest, gap = 1.0, 1.0
+        for unit, row in zip(units, rows):
+            order = np.argsort(-row)
+            label, conf = CLASSES[int(order[0])], float(row[order[0]])
             clauses.append(Clause(unit.text, unit.types, label, conf))
+            choices.append((unit.types, {MARKER_OF_CLASS[c]: float(p) for c, p in zip(CLASSES, row)}))
+            weakest, gap = min(weakest, conf), min(gap, conf - float(row[order[1]]))
             for t in unit.types:
-                if conf < self.threshold:
-                    unsure[t] = conf
-                elif label == "none":
-                    silent.add(t)
-                else:
-                    decided[t] = (MARKER_OF_CLASS[label], conf)  # a later clause overrides
-        notes: list[str] = []
-        typos = sorted({(m.text, m.type) for m in mentions if not m.exact and m.text.lower() != m.type.lower()
-                        and not _is_generic(m.text)})
-        for written, t in typos:
-            notes.append(f"read {written!r} as {t}")
+                decided[t] = MARKER_OF_CLASS[label]      # a later clause overrides
+        marker.update(decided)
+        near = {m.type: m for m in mentions if m.kind == "near"}
+        notes = self._mention_notes(mentions)
+        reasons = []
+        if weakest < self.threshold:
+            reasons.append(f"confidence {below(weakest, self.threshold)}")
+        if gap < self.margin:
+            reasons.append(f"two readings within {gap:.3f} of each other (< {self.margin:g})")
+        unsure_words = {t: m.text for t, m in near.items() if m.similarity < MAP_SIMILARITY and marker[t]}
+        if unsure_words:
+            reasons.append("not sure " + ", ".join(f"'{w}' means the {t}" for t, w in unsure_words.items()))
         for t in self.types:
-            if t in decided:
-                marker[t] = decided[t][0]
-                notes.append(f"{t}: {_DIRECTION[marker[t]]}")
-            elif t in unsure:
-                notes.append(f"{t}: unchanged, not sure what is asked (confidence {unsure[t]:.2f} < {self.threshold:.2f})")
-            elif t in silent:
+            if marker[t]:
+                notes.append(f"{t}: {direction(marker[t])}")
+            elif t in decided:
                 notes.append(f"{t}: unchanged, mentioned without asking to come closer or keep away")
+        ask = question(marker, {t: m.text for t, m in near.items()}) if reasons else None
+        if reasons:
+            notes.append(("unsure: " if ask else "not sure what is asked: ") + "; ".join(reasons))
         if not any(marker.values()):
             notes.insert(0, "no change")
-        return Intent(text, marker, "; ".join(notes), tuple(clauses))
+        alts = alternatives(self.types, choices, marker)
+        return Intent(text, marker, "; ".join(notes), tuple(clauses), weakest, alts, ask)
+
+    def _no_type_note(self, text: str, mentions: Sequence[Mention]) -> str:
+        note = f"no change: the prompt names none of the obstacle types here ({', '.join(self.types)})"
+        taken = {k for m in mentions for k in range(m.start, m.end)}
+        strangers = [w for _, _, w in noun_candidates(text, taken, self._words)]
+        if strangers:
+            note += f"; '{strangers[0]}' is not one of them"
+        return note
+
+    @staticmethod
+    def _mention_notes(mentions: Sequence[Mention]) -> list[str]:
+        notes = []
+        for m in sorted(mentions, key=lambda m: m.start):
+            if m.kind == "near":
+                notes.append(f"read '{m.text}' as {m.type} (similarity {m.similarity:.2f})")
+            elif m.kind in ("typo", "part") or (m.kind == "name" and not m.exact):
+                notes.append(f"read '{m.text}' as {m.type}")
+        return list(dict.fromkeys(notes))
 
     def interpret(
         self,
@@ -186,7 +189,8 @@ class Interpreter:
         mode: str = "multiplicative",
         gamma_min: float = GAMMA_MIN,
     ) -> Interpretation:
-        """f_up(f_int(prompt), theta): one step of the personalization loop."""
+        """f_up(f_int(prompt), theta): one step of the personalization loop.  ``gamma_after``
+        applies the reading; when the intent carries a question, it waits for a yes."""
         missing = [t for t in self.types if t not in theta or t not in update_constant]
         if missing:
             raise ValueError(f"no gamma or update constant for type {missing[0]!r}")
@@ -194,4 +198,17 @@ class Interpreter:
         before = {t: float(theta[t]) for t in self.types}
         after, bound_notes = update_theta(before, intent.marker, update_constant, mode, gamma_min)
         note = "; ".join([intent.note] + bound_notes) if bound_notes else intent.note
-        return Interpretation(intent.prompt, dict(intent.marker), before, after, note)
+        return Interpretation(intent.prompt, dict(intent.marker), before, after, note, intent.confidence,
+                              intent.alternatives, intent.question)
+
+
+def _borrowed(previous: np.ndarray, how: str, previous_comparative: str | None) -> np.ndarray:
+    """The probabilities of an elliptic clause from those of the clause before it."""
+    same = how == "same" or (how == "more" and previous_comparative != "less") or (
+        how == "less" and previous_comparative == "less")
+    if same:
+        return previous.copy()
+    a, c = _WISH
+    row = previous.copy()
+    row[a], row[c] = previous[c], previous[a]
+    return row

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Mapping, Sequence
 
 from .embedding import ModelError, default_model_path
 from .text import _plain, _tokenize
@@ -27,6 +27,8 @@ class Mention:
     start: int
     end: int
     text: str
+    kind: str = "name"          # name, alias, typo, part, all (words for every obstacle), near (a nearby noun)
+    similarity: float = 1.0     # for kind "near": cosine similarity of the noun to the type
 
     @property
     def exact(self) -> bool:
@@ -101,14 +103,18 @@ def _word_matches(token: str, word: str, fuzzy: bool) -> bool:
     return any(_edit_distance(token, f, budget) <= budget for f in (word, word + "s"))
 
 
-def find_mentions(text: str, types: Sequence[str]) -> list[Mention]:
-    """Where the text names each type: whole names, plurals, typos, a unique last word
-    of a multi-word name ("table" for "glass table"), and words for all obstacles."""
+def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None) -> list[Mention]:
+    """Where the text names each type: whole names or aliases (any case), plurals, typos,
+    a unique last word of a multi-word name ("table" for "glass table"), a compound's
+    last part ("shelves" for "bookshelf"), and words for all obstacles."""
     tokens = _tokenize(text)
     lows = [t.low for t in tokens]
-    found: list[tuple[int, int, str, int]] = []  # start, end, type, quality (lower is better)
-    type_words = {t: t.lower().split() for t in types}
-    for t, words in type_words.items():
+    found: list[tuple[int, int, str, int, str]] = []  # start, end, type, quality (lower is better), kind
+    names = [(t, t) for t in types] + [(t, a) for t in types for a in (aliases or {}).get(t, ())]
+    type_words = {name.lower(): name.lower().split() for _, name in names}
+    for t, name in names:
+        words = type_words[name.lower()]
+        kind = "name" if name == t else "alias"
         n = len(words)
         for i in range(len(tokens)):
             # the full name, word by word
@@ -116,47 +122,63 @@ def find_mentions(text: str, types: Sequence[str]) -> list[Mention]:
                 window = lows[i:i + n]
                 exact = [_word_matches(w, tw, fuzzy=False) for w, tw in zip(window, words)]
                 if all(exact):
-                    found.append((i, i + n, t, 0))
+                    found.append((i, i + n, t, 0, kind))
                     continue
                 if n > 1 and any(exact):
                     joined = " ".join(window)
-                    budget = _typo_budget(t)
-                    if _edit_distance(joined, t.lower(), budget) <= budget:
-                        found.append((i, i + n, t, 1))
+                    budget = _typo_budget(name)
+                    if _edit_distance(joined, name.lower(), budget) <= budget:
+                        found.append((i, i + n, t, 1, "typo"))
                         continue
                 if all(_word_matches(w, tw, fuzzy=True) for w, tw in zip(window, words)):
-                    found.append((i, i + n, t, 1))
+                    found.append((i, i + n, t, 1, "typo"))
                     continue
+            if i + 1 < len(tokens) and lows[i] + lows[i + 1] in _surface_forms(name) and n == 1:
+                found.append((i, i + 2, t, 0, kind))     # "book shelfs" for bookshelf
+                continue
             if n > 1:
                 # written as one word ("trashcan"), or only one of its words ("the table")
-                if lows[i] in _surface_forms(t):
-                    found.append((i, i + 1, t, 0))
+                if lows[i] in _surface_forms(name):
+                    found.append((i, i + 1, t, 0, kind))
                     continue
                 for k, tw in enumerate(words):
                     if len(tw) < 4 or tw in _NEVER_PARTIAL:
                         continue
-                    others = [o for o in types if o != t and tw in type_words[o]]
+                    others = [o for o, other in names if o != t and tw in type_words[other.lower()]]
                     if not others and _word_matches(lows[i], tw, fuzzy=(k == n - 1)):
-                        found.append((i, i + 1, t, 2))
+                        found.append((i, i + 1, t, 2, "part"))
                         break
+            elif _compound_part(lows[i], words[0]):
+                found.append((i, i + 1, t, 2, "part"))
     # keep the best, non-overlapping matches
     found.sort(key=lambda f: (f[3], -(f[1] - f[0]), f[0]))
     taken: set[int] = set()
     mentions: list[Mention] = []
-    for start, end, t, _ in found:
+    for start, end, t, _, kind in found:
         if any(k in taken for k in range(start, end)):
             continue
         taken.update(range(start, end))
-        mentions.append(Mention(t, start, end, text[tokens[start].start:tokens[end - 1].end]))
+        mentions.append(Mention(t, start, end, text[tokens[start].start:tokens[end - 1].end], kind))
     for phrase in sorted(_GENERIC, key=len, reverse=True):
         n = len(phrase)
         for i in range(len(tokens) - n + 1):
             if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
                 taken.update(range(i, i + n))
                 for t in types:
-                    mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end]))
+                    mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
     mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
     return mentions
+
+
+def _compound_part(token: str, word: str) -> bool:
+    """Is the token the last part of a one-word compound type ("shelves" of "bookshelf")?"""
+    if len(word) < 7 or not token.isalpha():
+        return False
+    for k in range(3, len(word) - 3):
+        part = word[k:]
+        if token in _plurals(part) and part in _english_words():
+            return True
+    return False
 
 
 def _is_generic(text: str) -> bool:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass
+from typing import Collection, Mapping
 
 MAX_PROMPT_CHARS = 10_000
 PLACEHOLDER = "object"
@@ -76,3 +77,26 @@ def strip_negation(text: str) -> tuple[str, bool]:
     out, n2 = _NEG_VERB.subn(lambda m: _NEG_IRREGULAR.get(m.group(1).lower(), m.group(1)), out)
     out = " ".join(out.split())
     return (out or text), bool(n1 or n2)
+
+
+def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection[str]) -> str:
+    """The text with misspelt words put right ("kep awya" -> "keep away").
+
+    A word that is neither ``known`` (real English words) nor in ``dictionary``
+    (the words of the example sentences, with their counts) becomes the most
+    frequent dictionary word within one edit (two for words of seven letters or
+    more); words with no such neighbour stay as they are.
+    """
+    from .mentions import _edit_distance
+
+    def fix(m: re.Match) -> str:
+        word = m.group()
+        low = word.lower()
+        if len(low) < 3 or low in dictionary or low in known or not low.isalpha():
+            return word
+        budget = 1 if len(low) < 7 else 2
+        best = [(n, w) for w, n in dictionary.items()
+                if abs(len(w) - len(low)) <= budget and _edit_distance(low, w, budget) <= budget]
+        return max(best)[1] if best else word
+
+    return re.sub(r"[A-Za-z]+", fix, text)

@@ -1,0 +1,267 @@
+"""The polarity layer: which way a clause's distance and care words point, negation included.
+
+Sentence embeddings place "stay far from it" next to "stay close to it" (both
+are about distance) and hardly move when "don't" is added.  This layer reads
+the few words that carry the direction instead:
+
+* direction words: *far, further, wide, away, clear, back, berth, room, space,
+  distance, gap, detour* point away (-1); *close, near, tight, snug, hug,
+  brush, skim, squeeze* point closer (+1); care words (*careful, gentle, wary,
+  mind, worry, tiptoe, scared*) point away, contact words (*touch, bump, hit,
+  scrape*) closer;
+* negation (*don't, never, not, no need to, stop, nowhere ...*) turns around
+  the first direction word after it in its clause (and the ones right next to
+  it: "so far away"); "not ... enough" asks for more of it, so no turn;
+* *less, smaller, reduce, shrink* turn the clause's words around ("less room");
+* a complaint about the last run turns them around once: excess (*too close, so
+  far, such a detour, far too much space, pointless, why ...*), or a past-tense
+  account (*you kept a huge distance, you went very close*);
+* a contact word told of the last run (*you bumped, you almost hit*) and a near
+  miss ask to keep further away;
+* questions (*how far ...?*) and contentment (*just right, the same distance,
+  as it is*) give no vote.
+
+:func:`polarity` returns -1, 0 or +1 and the words it went by; 0 when the
+clause holds no such word or its words disagree.  The classifier weighs this
+vote with the embedding's (``classifier.py``).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
+
+_AWAY = {
+    "far", "farther", "further", "furthest", "farthest", "wide", "wider", "widely", "away", "clear", "clearer",
+    "back", "berth", "room", "space", "distance", "distant", "gap", "margin", "clearance", "detour", "detours",
+    "arc", "loop", "swerve", "avoid", "avoiding", "apart", "separate", "leeway", "buffer", "distances",
+}
+_CLOSER = {
+    "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
+    "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
+    "closest", "narrower",
+}
+_CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
+         "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
+         "worried", "frightened", "dangerous", "risky", "fright", "fear"}
+# what the type is like: only negation turns these around ("it isn't fragile")
+_FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
+          "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
+          "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite"}
+_STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
+           "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable"}
+_FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill"}
+_WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky"}
+_CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
+            "touching", "bumping", "hitting", "scraping", "grazing", "knocking", "crashing", "rubbing", "tapping"}
+_CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "crashed", "rubbed", "tapped",
+                 "nudged", "rammed", "clipped", "brushed", "skimmed", "rattled", "smacked", "struck"}
+_NEAR_MISS = {"almost", "nearly", "practically", "barely", "narrowly"}
+_LOCATIVE = {"near", "nearby"}   # "nervous near it": a place, when another word gives the direction
+
+_NEGATORS = {"not", "never", "no", "nor", "without", "nowhere", "nothing", "neither", "cannot", "stop", "quit",
+             "stopping", "avoid", "avoiding", "refrain"}
+_UN_WORDS = {"unsafe": -1, "unnecessary": +1, "unimportant": +1, "unbreakable": +1, "unstable": -1}
+_BREAKS = {",", ";", ":", ".", "!", "?", "but", "if", "when", "because", "since", "though", "although", "while",
+           "unless", "as", "otherwise", "whereas", "yet", "and", "then", "so"}
+# excess: in the whole clause, or ("so", "that", "too") when it modifies the next word
+_EXCESS_CLAUSE = {"overly", "excessively", "pointless", "pointlessly", "needless", "needlessly", "unnecessarily",
+                  "ridiculous", "miles", "why", "waste", "wasting", "wasted", "forever", "silly", "absurd",
+                  "dangerously", "uncomfortably", "awfully", "scarily", "alarmingly"}
+_EXCESS_NEXT = {"so", "that", "such", "too", "this"}
+_MODIFIED = {"much", "many", "far", "wide", "big", "huge", "long", "large", "fine", "very", "a", "an"}
+_LESS = {"less", "fewer", "smaller", "shorter", "reduce", "reduced", "shrink", "decrease", "lower", "narrower",
+         "narrow", "tinier", "minimal", "minimum"}
+_PAST = {"went", "passed", "came", "got", "kept", "left", "made", "gave", "drove", "stayed", "swung", "steered",
+         "took", "were", "was", "crawled", "crept", "circled"}
+_MODALS = {"can", "could", "may", "might", "should", "would", "will", "need", "must", "shall", "have", "please",
+           "prefer", "rather", "wish", "want", "i'd", "you'd", "we'd", "it'd"}
+_CARELESS = {"reckless", "careless", "sloppy", "casual", "relaxed"}     # +1: be less careful
+_NOT_OKAY = re.compile(r"\bnot (okay|ok|fine|alright|acceptable|allowed|good)\b")
+_THAN_NEEDED = {"necessary", "needed", "needs", "need", "required", "i'd", "you'd", "it"}
+_NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "our", "same", "next", "there's", "is"}
+_POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
+           "mind", "wonderful", "glad", "helpful"}
+_QUESTION = {"how", "where", "what", "which", "who", "whose"}
+_CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
+            "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
+            "was great", "was right")
+
+
+@dataclass(frozen=True)
+class Polarity:
+    sign: int                     # -1 away, +1 closer, 0 no vote
+    cues: tuple[str, ...] = ()    # the words it went by, signed ("-far", "+closer")
+
+
+def _words(text: str) -> list[str]:
+    text = text.lower().replace("\u2019", "'")
+    text = re.sub(r"\b(\w+)n't\b", r"\1 not", text)
+    return _WORD.findall(text)
+
+
+def _base(words: list[str], k: int) -> int:
+    """The direction of words[k] on its own (0 for none)."""
+    w = words[k]
+    nxt = words[k + 1] if k + 1 < len(words) else ""
+    if w == "far" and nxt in ("too", "more", "less", "better", "worse"):
+        return 0
+    if w == "fine":
+        return +1 if k > 0 and words[k - 1] in ("too", "so", "that", "very") else 0
+    prev = words[k - 1] if k > 0 else ""
+    if w == "room" and prev in _NOT_SPACE:
+        return 0
+    if w in _CONTACT and prev in ("the", "a", "slightest", "any", "one", "light"):
+        return 0
+    if w in _LOCATIVE and prev in ("is", "are", "it's", "sits", "stands"):
+        return 0
+    if w in _FRAIL_VERBS and words[0] in ("do", "never", "please", "not"):
+        return +1    # "don't scratch it": an order about contact, not what it is like
+    if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
+        return 0     # "would you mind passing": a polite request, no care
+    if w in _AWAY or w in _CARE or w in _FRAIL:
+        return -1
+    if w in _STURDY:
+        return +1
+    if w in _CLOSER or w in _CONTACT or w in _CARELESS:
+        return +1
+    return 0
+
+
+def _segments(words: list[str]) -> list[tuple[list[str], str]]:
+    """The clause cut at its conjunctions and punctuation, each piece with the word before it."""
+    out, cur, lead = [], [], ""
+    for k, w in enumerate(words):
+        if w == "so" and k + 1 < len(words) and (_base(words, k + 1) or words[k + 1] in _MODIFIED):
+            cur.append(w)     # "so far", "so much": excess, not "so keep clear"
+        elif w in _BREAKS:
+            if cur:
+                out.append((cur, lead))
+            cur, lead = [], w
+        else:
+            cur.append(w)
+    if cur:
+        out.append((cur, lead))
+    return out
+
+
+def _complains(seg: list[str], k: int, excess: bool, past: bool) -> bool:
+    """Does the segment complain of too much of seg[k] ("too close", "you kept a huge distance")?"""
+    w = seg[k]
+    if w in _FRAIL or w in _STURDY:
+        return False
+    if w in _WORRY:
+        return k > 0 and seg[k - 1] in ("too", "so")
+    return excess or (past and w not in _CARE)
+
+
+def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str]]:
+    """Signed direction words of one segment (between breaks) of a clause; ``request``
+    for the if-clause of a polite request ("I'd be glad if you kept further")."""
+    if seg[0] in _QUESTION and (len(seg) < 2 or seg[1] not in ("about", "if")):
+        return []
+    if seg[0] in ("is", "was", "are", "were", "does", "did", "has"):
+        return []        # a yes/no question about the type
+    flip_all = any(w in _LESS for w in seg)
+    modal = any(w in _MODALS for w in seg)
+    past = not modal and not request and any(w in _PAST for w in seg)
+    excess = any(w in _EXCESS_CLAUSE for w in seg) or any(
+        seg[k] in _EXCESS_NEXT and (_base(seg, k + 1) or seg[k + 1] in _MODIFIED) for k in range(len(seg) - 1)
+    ) or any(seg[k] == "than" and seg[k + 1] in _THAN_NEEDED for k in range(len(seg) - 1))
+    enough = "enough" in seg
+    votes: list[tuple[int, str]] = []
+    negation: int | None = None     # index of the pending negator
+    last_flipped = -2
+    k = 0
+    while k < len(seg):
+        w = seg[k]
+        if w in _UN_WORDS:
+            votes.append((_UN_WORDS[w] * (-1 if negation is not None else 1), w))
+            negation = None
+        elif w == "not" and votes and _NOT_OKAY.match(" ".join(seg[k:k + 2])):
+            votes = [(-s, v) for s, v in votes]     # "closer than that is not okay"
+            k += 1
+        elif w in _NEGATORS:
+            if w in ("avoid", "avoiding"):
+                votes.append((-1 if negation is None else +1, w))
+                if negation is not None:
+                    negation = None
+                    k += 1
+                    continue
+            negation = k
+        elif w in _CONTACT_PAST and k > 0 and seg[k - 1] in _NEAR_MISS | {"you", "it", "robot", "almost"}:
+            votes.append((-1 if negation is None else +1, w))
+            negation = None
+        elif w in ("close", "near") and k + 2 < len(seg) and seg[k + 1] == "to" and seg[k + 2] in _CONTACT:
+            votes.append((-1, f"{w} to {seg[k + 2]}"))
+            k += 2
+        elif (sign := _base(seg, k)) != 0:
+            if w in _CONTACT and k > 0 and seg[k - 1] in _NEAR_MISS:
+                sign, negated = -1, False
+            else:
+                negated = negation is not None or last_flipped == k - 1
+                if negated and not enough:
+                    sign, last_flipped, negation = -sign, k, None
+                elif not negated and _complains(seg, k, excess, past):
+                    sign = -sign     # a complaint: there was too much of it
+            votes.append((sign, w))
+        k += 1
+    if flip_all:
+        votes = [(-s, v) for s, v in votes]
+    if any(w in _WORRY for _, w in votes):
+        votes = [(s, w) for s, w in votes if w in _WORRY]
+    elif len(votes) > 1:
+        votes = [(s, w) for s, w in votes if w not in _LOCATIVE] or votes
+    return votes
+
+
+def polarity(text: str) -> Polarity:
+    """The direction the clause's words point to, or 0 (see the module's docstring)."""
+    low = " ".join(_words(text))
+    if any(re.search(rf"\b{phrase}\b", low) for phrase in _CONTENT):
+        return Polarity(0)
+    if re.search(r"\b(near miss|close call|close shave)\b", low):
+        return Polarity(-1, ("-near miss",))
+    votes = []
+    words = _words(text)
+    polite = False
+    for seg, lead in _segments(words):
+        if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
+            votes.extend(_segment_votes(seg, request=lead == "if"))
+        polite = any(w in _POLITE for w in seg)
+    cues = tuple(f"{'+' if s > 0 else '-'}{w}" for s, w in votes)
+    if not votes or (any(s > 0 for s, _ in votes) and any(s < 0 for s, _ in votes)):
+        return Polarity(0, cues)
+    return Polarity(votes[0][0], cues)
+
+
+_FILLER = {"the", "a", "an", "object", "it", "for", "from", "to", "with", "around", "of", "is", "are", "does", "do",
+           "and", "but", "as", "much", "bit", "little", "even", "way", "please", "both", "all", "lot", "one", "next",
+           "time", "can", "be", "should", "get", "needs", "need", "goes", "go"}
+_SAME_AS_BEFORE = {"so", "too", "also", "likewise", "well", "same", "either"}
+
+
+def ellipsis(text: str) -> str | None:
+    """What a clause that leaves out its verb says of the one before it ("..., the sofa less"):
+    "same", "opposite", "less", "more", or None when it is a clause of its own."""
+    words = [w for w in _words(text) if w.isalpha() or "'" in w]
+    content = [w for w in words if w not in _FILLER]
+    if not content or all(w in _SAME_AS_BEFORE for w in content):
+        return "same" if any(w in _SAME_AS_BEFORE for w in words) else None
+    if all(w in ("less", "fewer") for w in content):
+        return "less"
+    if all(w == "more" for w in content):
+        return "more"
+    if all(w in ("not", "no") for w in content):
+        return "opposite"
+    return None
+
+
+def comparative(text: str) -> str | None:
+    """"less" or "more" when the clause asks for less or more of something."""
+    words = set(_words(text))
+    if words & _LESS:
+        return "less"
+    return "more" if "more" in words else None
