@@ -31,6 +31,7 @@ from .text import strip_negation
 _CACHE_VERSION = "4"
 POLARITY_WEIGHT = 0.9     # the polarity vote's share for the class it names
 HEAD_C = 3.0              # inverse L2 strength of the logistic regression
+HEAD_POWER = 0.5          # the head's probabilities are softened (its L2 fit is overconfident on few examples)
 
 
 def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:
@@ -68,10 +69,10 @@ def polarity_votes(texts: Sequence[str], weight: float = POLARITY_WEIGHT) -> np.
     """The polarity layer as probabilities (rows in CLASSES order); uniform where it has no vote."""
     V = np.full((len(texts), len(CLASSES)), 1.0 / len(CLASSES))
     for i, text in enumerate(texts):
-        sign = polarity(text).sign
-        if sign:
+        vote = polarity(text)
+        if vote.sign or vote.content:
             V[i] = (1.0 - weight) / (len(CLASSES) - 1)
-            V[i, CLASSES.index("away" if sign < 0 else "closer")] = weight
+            V[i, CLASSES.index("away" if vote.sign < 0 else "closer" if vote.sign > 0 else "none")] = weight
     return V
 
 
@@ -109,7 +110,7 @@ class IntentClassifier:
 
     def predict_proba(self, X: np.ndarray, texts: Sequence[str]) -> np.ndarray:
         """Class probabilities of clauses: their head input X and their text (for the polarity vote)."""
-        P = self.head_proba(X) * polarity_votes(texts, self.weight)
+        P = self.head_proba(X) ** HEAD_POWER * polarity_votes(texts, self.weight)
         return P / P.sum(axis=1, keepdims=True)
 
 

@@ -89,7 +89,7 @@ def _edit_distance(a: str, b: str, limit: int) -> int:
 
 
 def _typo_budget(word: str) -> int:
-    return 0 if len(word) < 3 else 1 if len(word) < 8 else 2
+    return 0 if len(word) < 3 else 1 if len(word) < 7 else 2
 
 
 def _word_matches(token: str, word: str, fuzzy: bool) -> bool:
@@ -124,7 +124,8 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
                 if all(exact):
                     found.append((i, i + n, t, 0, kind))
                     continue
-                if n > 1 and any(exact):
+                if n > 1 and any(exact) and not any(
+                        w in _english_words() for w, e in zip(window, exact) if not e):
                     joined = " ".join(window)
                     budget = _typo_budget(name)
                     if _edit_distance(joined, name.lower(), budget) <= budget:
@@ -136,7 +137,7 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
             if i + 1 < len(tokens) and lows[i] + lows[i + 1] in _surface_forms(name) and n == 1:
                 found.append((i, i + 2, t, 0, kind))     # "book shelfs" for bookshelf
                 continue
-            if n > 1:
+            if n > 1 and kind == "name":
                 # written as one word ("trashcan"), or only one of its words ("the table")
                 if lows[i] in _surface_forms(name):
                     found.append((i, i + 1, t, 0, kind))

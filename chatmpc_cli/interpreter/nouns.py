@@ -26,7 +26,7 @@ MAP_SIMILARITY = 0.75
 ASK_SIMILARITY = 0.62
 MARGIN = 0.12             # over the second-nearest type
 
-_OPENERS = {"the", "a", "an", "my", "your", "our", "his", "her", "their", "this", "that", "these", "those",
+_OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that", "these", "those",
             "from", "around", "near", "past", "by", "to", "of", "with", "about", "for", "beside", "behind",
             "toward", "towards", "into", "at", "off", "avoid", "hug", "mind", "both"}
 _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", "you", "me", "him", "her", "us",

@@ -37,6 +37,7 @@ _AWAY = {
     "far", "farther", "further", "furthest", "farthest", "wide", "wider", "widely", "away", "clear", "clearer",
     "back", "berth", "room", "space", "distance", "distant", "gap", "margin", "clearance", "detour", "detours",
     "arc", "loop", "swerve", "avoid", "avoiding", "apart", "separate", "leeway", "buffer", "distances",
+    "crept", "crawled", "creep", "crawl", "tiptoed",
 }
 _CLOSER = {
     "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
@@ -49,9 +50,12 @@ _CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", 
 # what the type is like: only negation turns these around ("it isn't fragile")
 _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
-          "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite"}
+          "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
+          "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
+          "antique", "irreplaceable"}
 _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
-           "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable"}
+           "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
+           "thrown", "disposable", "replaceable", "cheap", "worthless"}
 _FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill"}
 _WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky"}
 _CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
@@ -94,6 +98,7 @@ _CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing"
 class Polarity:
     sign: int                     # -1 away, +1 closer, 0 no vote
     cues: tuple[str, ...] = ()    # the words it went by, signed ("-far", "+closer")
+    content: bool = False         # content with how it is ("just right", "the same distance"): a vote for none
 
 
 def _words(text: str) -> list[str]:
@@ -119,6 +124,8 @@ def _base(words: list[str], k: int) -> int:
         return 0
     if w in _FRAIL_VERBS and words[0] in ("do", "never", "please", "not"):
         return +1    # "don't scratch it": an order about contact, not what it is like
+    if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
+        return -1    # "out of your way"
     if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
         return 0     # "would you mind passing": a polite request, no care
     if w in _AWAY or w in _CARE or w in _FRAIL:
@@ -221,7 +228,7 @@ def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
     low = " ".join(_words(text))
     if any(re.search(rf"\b{phrase}\b", low) for phrase in _CONTENT):
-        return Polarity(0)
+        return Polarity(0, ("=content",), content=True)
     if re.search(r"\b(near miss|close call|close shave)\b", low):
         return Polarity(-1, ("-near miss",))
     votes = []
