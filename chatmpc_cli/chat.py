@@ -110,6 +110,7 @@ class Chat:
         self.console = console
         self.echo = echo
         self.table = table
+        self._lines: Iterator[str | None] = iter(())   # the reader, for questions back (see confirm)
 
     # ------------------------------------------------------------------ output
 
@@ -162,7 +163,7 @@ class Chat:
         from .interpreter import PromptError
 
         try:
-            change = self.session.prompt(text)
+            change = self.session.prompt(text, confirm=self.confirm)
         except PromptError as exc:
             self.problem(f"{exc}; type a sentence, or /help")
             return
@@ -170,6 +171,18 @@ class Chat:
         if change.note:
             self.say(f"  {escape(change.note)}", style="dim")
         self.after_change(change)
+
+    def confirm(self, question: str) -> bool:
+        """Ask an unsure reading back ("Keep further from the aquarium? [y/N]"); one line
+        from the same reader as the prompts, yes only on y or yes."""
+        self.say(f"  {escape(question)} [y/N]")
+        try:
+            answer = next(self._lines)
+        except StopIteration:
+            answer = None
+        if self.echo and answer is not None:
+            self.say(f"[dim]{PROMPT}[/]{escape(answer)}")
+        return (answer or "").strip().lower() in ("y", "yes")
 
     def command(self, line: str) -> bool:
         """Run one slash command; False means leave."""
@@ -265,8 +278,9 @@ class Chat:
 
     def run(self, lines) -> str:
         """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended."""
+        self._lines = iter(lines)
         try:
-            for line in lines:
+            for line in self._lines:
                 if not self.handle(line):
                     return "quit"
         except KeyboardInterrupt:

@@ -13,6 +13,7 @@ front end (``chat.py``) or the batch command (``replay``) shows it.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -188,14 +189,17 @@ class Session:
 
     def interpreter(self, types: Sequence[str] | None = None):
         types = tuple(types or self.env.types)
-        if types not in self._interpreters:
+        aliases = self.env.aliases if types == tuple(self.env.types) else {}
+        key = (types, tuple(sorted(aliases.items())))
+        if key not in self._interpreters:
             base = self._base_interpreter
             if base is None:
                 from .interpreter import Interpreter
 
-                base = self._base_interpreter = Interpreter(types, model=self.model)
-            self._interpreters[types] = base if tuple(base.types) == types else base.with_types(types)
-        return self._interpreters[types]
+                base = self._base_interpreter = Interpreter(types, model=self.model, aliases=aliases)
+            same = tuple(base.types) == types and dict(getattr(base, "aliases", {})) == dict(aliases)
+            self._interpreters[key] = base if same else base.with_types(types, aliases)
+        return self._interpreters[key]
 
     def load_model(self) -> None:
         """Load the sentence model now (raises the interpreter's ModelError)."""
@@ -218,9 +222,20 @@ class Session:
         interpreter = self.interpreter()
         return interpreter.interpret(prompt, self.gamma, self.env.update_constant)
 
-    def prompt(self, prompt: str) -> Change:
-        """Interpret one sentence and update theta (raises the interpreter's PromptError)."""
+    def prompt(self, prompt: str, confirm: Callable[[str], bool] | None = None) -> Change:
+        """Interpret one sentence and update theta (raises the interpreter's PromptError).
+
+        An unsure reading (its ``question`` set, e.g. "Keep further from the
+        aquarium?") is applied only when ``confirm(question)`` answers yes; on no,
+        or with no ``confirm``, theta stays and the note says why."""
         result = self.interpret(prompt)
+        if getattr(result, "question", None) is not None:
+            if confirm is None:
+                result = result.unapplied(f"unsure, and not confirmed ({result.question})")
+            elif confirm(result.question):
+                result = dataclasses.replace(result, note=f"{result.note}; confirmed: {result.question}")
+            else:
+                result = result.unapplied(f"answered no to: {result.question}")
         before = dict(self.theta)
         self.theta.update(result.gamma_after)
         return self._record("prompt", before, prompt=result.prompt, marker=dict(result.marker), note=result.note)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 from typing import List, Optional
@@ -23,6 +24,8 @@ def interpret(
     """Show how prompts change theta: the update marker and gamma before and after.
 
     Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    A reading the interpreter is unsure of is shown with the question the chat would
+    ask, and not applied.
     """
     from rich.markup import escape
     from rich.table import Table
@@ -32,7 +35,7 @@ def interpret(
     environment = load_env(env)
     if update not in MODES:
         fail(f"--update {update!r}: expected {' or '.join(MODES)}")
-    interpreter = Interpreter(environment.types, model=model)
+    interpreter = Interpreter(environment.types, model=model, aliases=environment.aliases)
     try:
         interpreter.load()
     except ModelError as exc:
@@ -67,6 +70,10 @@ def interpret(
             failed += 1
             err_console.print(f"[bold red]error:[/] {where}: {problem}", soft_wrap=True, markup=True)
             continue
+        if result.question is not None:     # nobody to ask here: like replay, only confident readings apply
+            shown = result
+            result = result.unapplied(f"unsure, and not confirmed ({result.question})")
+            result = dataclasses.replace(result, marker=dict(shown.marker))
         theta = dict(result.gamma_after)
         if as_json:
             sys.stdout.write(json.dumps(result.as_dict(), ensure_ascii=False) + "\n")
@@ -83,6 +90,9 @@ def interpret(
             shown = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
             table.add_row(t, shown, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
         console.print(table, markup=True)
+        if result.question is not None:
+            console.print(f"  [yellow]would ask:[/] {escape(result.question)} (confidence "
+                          f"{result.confidence:.2f}; not applied)", soft_wrap=True)
         console.print(f"  [dim]{escape(result.note)}[/]", soft_wrap=True)
     if failed:
         raise typer.Exit(1)

@@ -149,6 +149,7 @@ class Interpreter:
             reasons.append(f"two readings within {gap:.3f} of each other (< {self.margin:g})")
         unsure_words = {t: m.text for t, m in near.items() if m.similarity < MAP_SIMILARITY and marker[t]}
         if unsure_words:
+            weakest = min([weakest] + [near[t].similarity for t in unsure_words])
             reasons.append("not sure " + ", ".join(f"'{w}' means the {t}" for t, w in unsure_words.items()))
         for t in self.types:
             if marker[t]:

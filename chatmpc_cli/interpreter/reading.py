@@ -74,8 +74,9 @@ class Interpretation:
     question: str | None = None
 
     def unapplied(self, reason: str) -> "Interpretation":
-        """The same reading, not applied: theta unchanged and the reason in the note."""
-        return replace(self, gamma_after=dict(self.gamma_before), note=f"{self.note}; not applied: {reason}")
+        """The reading not applied: theta unchanged, the marker all zeros, the reason in the note."""
+        return replace(self, marker={t: 0 for t in self.marker}, gamma_after=dict(self.gamma_before),
+                       note=f"{self.note}; not applied: {reason}")
 
     def as_dict(self) -> dict:
         return {
