@@ -1,18 +1,27 @@
 """Benchmark of the interpreter's intent extractor f_int.
 
-Measures, with the same sentence model for both:
+For every prompt set it measures, with the same sentence model for all three
+extractors:
 
-* the exact-marker accuracy of ChatMPC's extractor over the labelled prompts
-  (tests/data/interpreter_prompts.tsv) and over two held-out sets in
-  benchmarks/data/ that were never used for training;
-* the same for the paper's extractor: k nearest neighbours over the twenty
-  example prompts of its Table I (whole prompts, no placeholder), which knows
-  only the types vase and toy and always picks one of its four classes;
-* the model load time, the classifier start-up time (nothing cached, example
-  embeddings cached, everything cached), and the time per prompt once loaded
-  (median, p90).
+* exact-marker accuracy (every type's entry right);
+* reversed readings: type entries whose sign is the opposite of the label's
+  (the robot moved towards what the user asked it to avoid, or the reverse);
+* the share of prompts ChatMPC would ask about (its reading unsure), the
+  accuracy of what it applies without asking, and the accuracy as replay
+  applies it (unsure readings left unchanged);
+* ms per prompt once loaded (median, p90).
 
-Run:  python benchmarks/interpreter.py [--json PATH] [--model PATH_OR_NAME]
+The extractors: ChatMPC's (``chatmpc_cli.interpreter``), the interpreter as it
+was before the polarity layer (commit 9e585dd, ``benchmarks/baseline/``, its
+own example sentences), and the paper's: 1-NN over the twenty Table I prompts
+embedded whole, which knows only vase and toy (elsewhere its marker is zero).
+
+Also: the model load time, the classifier's start (nothing cached, cached),
+and nouns mapped to a type by the embedding in prompts that ask for nothing
+(false matches).
+
+Run:  python benchmarks/interpreter.py [--json PATH] [--sets dev,test,...]
+The test set is held out: it is measured here to report, never to tune.
 """
 
 from __future__ import annotations
@@ -33,63 +42,77 @@ sys.path.insert(0, str(ROOT))
 from chatmpc_cli import interpreter as I  # noqa: E402
 from chatmpc_cli.environment import load_environment  # noqa: E402
 
-SETS = [
-    ("labelled (tests)", ROOT / "tests" / "data" / "interpreter_prompts.tsv"),
-    ("held-out 1", HERE / "data" / "heldout_prompts.tsv"),
-    ("held-out 2", HERE / "data" / "heldout2_prompts.tsv"),
-]
+INTENTS = ROOT / "tests" / "data" / "intents"
+PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
+                 "You don't have to be so careful about the toy.": "vase=0,toy=+1"}
 
 
-def read_set(path: Path):
+def _env(where: Path | str):
+    return load_environment(where)
+
+
+def read_intents(path: Path):
+    """tests/data/intents/*.tsv: ENV_FILE, CATEGORY, PROMPT, MARKER."""
     rows = []
     for line in path.read_text(encoding="utf-8").splitlines():
-        if not line.strip() or line.startswith("#"):
-            continue
-        env, prompt, marker = line.split("\t")
-        where = env if env in ("A", "B") else path.parent / env
-        types = load_environment(where).types
-        rows.append((types, prompt, I.parse_marker(marker, types)))
+        if line.strip() and not line.startswith("#"):
+            env_file, category, prompt, marker = line.split("\t")
+            env = _env(INTENTS / "envs" / env_file)
+            rows.append((env, category, prompt, I.parse_marker(marker, env.types)))
     return rows
 
 
-def paper_table():
+def read_older(path: Path):
     rows = []
-    for line in (I.data_path("prompts") / "paper_table1.tsv").read_text(encoding="utf-8").splitlines():
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            env_name, prompt, marker = line.split("\t")
+            env = _env(env_name if env_name in ("A", "B") else path.parent / env_name)
+            rows.append((env, "", prompt, I.parse_marker(marker, env.types)))
+    return rows
+
+
+def read_paper():
+    table = []
+    for line in (ROOT / "prompts" / "paper_table1.tsv").read_text(encoding="utf-8").splitlines():
         if line.strip() and not line.startswith("#"):
             prompt, marker = line.split("\t")
-            rows.append((prompt, I.parse_marker(marker)))
-    return rows
+            table.append((_env("A"), "table1", prompt, I.parse_marker(marker, ("vase", "toy"))))
+    replay = []
+    for name in ("A", "B"):
+        env = _env(name)
+        for line in (ROOT / "prompts" / "paper.txt").read_text(encoding="utf-8").splitlines():
+            if line.strip() and not line.startswith("#"):
+                replay.append((env, "paper", line.strip(), I.parse_marker(PAPER_PROMPTS[line.strip()], env.types)))
+    return table, replay
+
+
+def all_sets():
+    table, replay = read_paper()
+    return {
+        "dev": ("dev (tuning)", lambda: read_intents(INTENTS / "dev.tsv")),
+        "test": ("test (held out)", lambda: read_intents(INTENTS / "test.tsv")),
+        "table1": ("paper Table I", lambda: table),
+        "paper": ("paper.txt in A and B", lambda: replay),
+        "labelled": ("labelled (tests)", lambda: read_older(ROOT / "tests" / "data" / "interpreter_prompts.tsv")),
+        "heldout1": ("held-out 1", lambda: read_older(HERE / "data" / "heldout_prompts.tsv")),
+        "heldout2": ("held-out 2", lambda: read_older(HERE / "data" / "heldout2_prompts.tsv")),
+    }
 
 
 class PaperKNN:
-    """The paper's f_int: embed the whole prompt, take the class of the nearest Table I prompts."""
+    """The paper's f_int: embed the whole prompt, take the marker of the nearest Table I prompt."""
 
-    def __init__(self, embedder, k: int):
-        import numpy as np
-
-        self.np = np
-        self.k = k
+    def __init__(self, embedder):
+        table, _ = read_paper()
         self.embedder = embedder
-        table = paper_table()
-        self.markers = [m for _, m in table]
-        self.E = embedder.encode([p for p, _ in table])
+        self.markers = [m for *_, m in table]
+        self.E = embedder.encode([p for _, _, p, _ in table])
 
-    def extract(self, prompt: str, types) -> dict:
-        np = self.np
+    def __call__(self, env, prompt):
         e = self.embedder.encode([prompt])[0]
-        sims = self.E @ e
-        nearest = np.argsort(-sims)[: self.k]
-        votes: dict[tuple, float] = {}
-        for j in nearest:
-            key = tuple(sorted(self.markers[j].items()))
-            votes[key] = votes.get(key, 0.0) + 1.0 + 1e-6 * sims[j]  # ties go to the closer one
-        best = dict(max(votes, key=votes.get))
-        return {t: best.get(t, 0) for t in types}
-
-
-def accuracy(predict, rows):
-    ok = sum(1 for types, prompt, expected in rows if predict(prompt, types) == expected)
-    return ok / len(rows) if rows else float("nan"), len(rows)
+        best = self.markers[int((self.E @ e).argmax())]
+        return {t: best.get(t, 0) for t in env.types}, False
 
 
 def percentile(values, q):
@@ -99,114 +122,140 @@ def percentile(values, q):
     return values[lo] + (values[hi] - values[lo]) * (k - lo)
 
 
+def measure(predict, rows):
+    exact = reversed_ = asked = applied_ok = replay_ok = 0
+    times, misses = [], []
+    for env, category, prompt, expected in rows:
+        t0 = time.perf_counter()
+        marker, ask = predict(env, prompt)
+        times.append((time.perf_counter() - t0) * 1000)
+        ok = marker == expected
+        exact += ok
+        rev = [t for t in env.types if marker[t] * expected[t] < 0]
+        reversed_ += len(rev)
+        asked += ask
+        applied_ok += ok and not ask
+        replay_ok += (ok and not ask) or (ask and not any(expected.values()))
+        if not ok:
+            misses.append({"env": env.name, "category": category, "prompt": prompt, "got": marker,
+                           "expected": expected, "reversed": rev, "asked": bool(ask)})
+    n = len(rows)
+    return {"prompts": n, "exact": exact / n, "reversed": reversed_, "asked": asked / n,
+            "applied_accuracy": applied_ok / max(n - asked, 1), "replay_accuracy": replay_ok / n,
+            "ms_median": statistics.median(times), "ms_p90": percentile(times, 0.9), "misses": misses}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", type=Path, help="also write the results here")
-    parser.add_argument("--model", default=None, help="SentenceTransformer folder or cached name")
-    parser.add_argument("--repeat", type=int, default=3, help="timing passes over the labelled prompts")
+    parser.add_argument("--json", type=Path, help="also write the results (with every miss) here")
+    parser.add_argument("--sets", default="dev,test,table1,paper,labelled,heldout1,heldout2",
+                        help="comma-separated: dev, test, table1, paper, labelled, heldout1, heldout2")
+    parser.add_argument("--no-baseline", action="store_true", help="skip the interpreter of 9e585dd")
     args = parser.parse_args(argv)
+    sets = all_sets()
+    wanted = [s.strip() for s in args.sets.split(",") if s.strip()]
+    unknown = [s for s in wanted if s not in sets]
+    if unknown:
+        parser.error(f"unknown set {unknown[0]!r}; expected one of {', '.join(sets)}")
 
     t0 = time.perf_counter()
-    embedder = I.load_embedder(args.model)
+    embedder = I.load_embedder()
     load_s = time.perf_counter() - t0
-
     examples = I.load_examples()
     with tempfile.TemporaryDirectory() as cold:
         os.environ["CHATMPC_CACHE_DIR"] = cold
         t0 = time.perf_counter()
-        I._example_embeddings(embedder, examples)          # nothing cached: embeds every example
+        I.Interpreter(("vase", "toy")).load()            # nothing cached: embeds the examples, trains the head
         cold_s = time.perf_counter() - t0
         I._CLASSIFIERS.clear()
         t0 = time.perf_counter()
-        I.Interpreter(("vase", "toy"), model=args.model).load()   # cached embeddings, classifier trained
-        train_s = time.perf_counter() - t0
-        I._CLASSIFIERS.clear()
-        t0 = time.perf_counter()
-        ours = I.Interpreter(("vase", "toy"), model=args.model).load()   # everything cached
+        ours = I.Interpreter(("vase", "toy")).load()     # head cached
         warm_s = time.perf_counter() - t0
         del os.environ["CHATMPC_CACHE_DIR"]
 
     interpreters: dict = {}
 
-    def ours_predict(prompt, types):
-        it = interpreters.setdefault(types, ours.with_types(types))
-        return dict(it.extract(prompt).marker)
+    def ours_predict(env, prompt):
+        key = env.source
+        if key not in interpreters:
+            interpreters[key] = ours.with_types(env.types, env.aliases)
+        intent = interpreters[key].extract(prompt)
+        return dict(intent.marker), intent.question is not None
 
-    knn = {k: PaperKNN(embedder, k) for k in (1, 5)}
-    results = {"model": embedder.name, "sets": []}
-    paper_types = ("vase", "toy")
-    for name, path in SETS:
-        rows = read_set(path)
-        vase_toy = [r for r in rows if tuple(r[0]) == paper_types]
-        entry = {"set": name, "file": str(path.relative_to(ROOT)), "prompts": len(rows),
-                 "vase_toy_prompts": len(vase_toy)}
-        entry["ours_all"], _ = accuracy(ours_predict, rows)
-        entry["ours_vase_toy"], _ = accuracy(ours_predict, vase_toy)
-        for k, model in knn.items():
-            entry[f"knn{k}_vase_toy"], _ = accuracy(model.extract, vase_toy)
-            # on other environments the paper's extractor names only vase/toy: all zeros there
-            entry[f"knn{k}_all"], _ = accuracy(model.extract, rows)
-        results["sets"].append(entry)
+    extractors = {"ours": ours_predict, "paper 1-NN": PaperKNN(embedder)}
+    if not args.no_baseline:
+        sys.path.insert(0, str(HERE))
+        from baseline import interpreter_v1 as V1
 
-    rows = read_set(SETS[0][1])
-    per_prompt = []
-    for _ in range(args.repeat):
-        for types, prompt, _ in rows:
-            it = interpreters.setdefault(types, ours.with_types(types))
-            t0 = time.perf_counter()
-            it.extract(prompt)
-            per_prompt.append((time.perf_counter() - t0) * 1000)
-    knn_times = []
-    for types, prompt, _ in rows:
-        t0 = time.perf_counter()
-        knn[1].extract(prompt, types)
-        knn_times.append((time.perf_counter() - t0) * 1000)
-    results["timing"] = {
-        "model_load_s": load_s,
-        "examples": len(examples),
-        "classifier_start_uncached_s": cold_s,
-        "classifier_train_s": train_s,
-        "classifier_start_cached_s": warm_s,
-        "ours_ms_median": statistics.median(per_prompt),
-        "ours_ms_p90": percentile(per_prompt, 0.9),
-        "knn_ms_median": statistics.median(knn_times),
-        "knn_ms_p90": percentile(knn_times, 0.9),
-    }
+        v1_base = V1.Interpreter(("vase", "toy")).load()
+        v1: dict = {}
 
+        def v1_predict(env, prompt):
+            it = v1.setdefault(env.types, v1_base.with_types(env.types))
+            return dict(it.extract(prompt).marker), False
+
+        extractors["before (9e585dd)"] = v1_predict
+
+    results = {"model": embedder.name, "timing": {"model_load_s": load_s, "examples": len(examples),
+                                                   "classifier_start_uncached_s": cold_s,
+                                                   "classifier_start_cached_s": warm_s}, "sets": {}}
+    for key in wanted:
+        label, read = sets[key]
+        rows = read()
+        results["sets"][key] = {"label": label, **{name: measure(f, rows) for name, f in extractors.items()}}
+        if key in ("dev", "test"):
+            results["sets"][key]["noun_false_matches"] = false_matches(ours, interpreters, rows)
+    print_tables(results, list(extractors))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(results, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+        print(f"written: {args.json}")
+    return 0
+
+
+def false_matches(ours, interpreters, rows):
+    """Nouns read as a type through the embedding in prompts whose label asks for nothing."""
+    out = []
+    for env, category, prompt, expected in rows:
+        if any(expected.values()):
+            continue
+        it = interpreters.setdefault(env.source, ours.with_types(env.types, env.aliases))
+        for m in it._mentions(prompt):
+            if m.kind == "near":
+                out.append({"prompt": prompt, "noun": m.text, "type": m.type, "similarity": m.similarity})
+    return {"prompts": sum(1 for *_, e in rows if not any(e.values())), "matches": out}
+
+
+def print_tables(results, names):
     from rich.console import Console
     from rich.table import Table
 
-    console = Console()
-    table = Table(title=f"Exact-marker accuracy (model: {Path(embedder.name).name})")
-    for col in ("prompt set", "n (vase/toy)", "ours: all", "ours: vase/toy", "paper 1-NN: vase/toy",
-                "paper 5-NN: vase/toy", "paper 1-NN: all"):
-        table.add_column(col, justify="right" if col != "prompt set" else "left")
-    def pct(x):
-        return "-" if x != x else f"{x:.1%}"
-
-    for e in results["sets"]:
-        table.add_row(e["set"], f"{e['prompts']} ({e['vase_toy_prompts']})", pct(e["ours_all"]),
-                      pct(e["ours_vase_toy"]), pct(e["knn1_vase_toy"]), pct(e["knn5_vase_toy"]),
-                      pct(e["knn1_all"]))
+    console = Console(width=max(Console().width, 130))
+    table = Table(title="f_int per prompt set: exact-marker accuracy, reversed readings, asked, ms per prompt")
+    for col in ("prompt set", "n", "extractor", "exact", "reversed", "asked", "applied w/o asking",
+                "as replay applies", "ms median / p90"):
+        table.add_column(col, justify="left" if col in ("prompt set", "extractor") else "right")
+    for entry in results["sets"].values():
+        for k, name in enumerate(names):
+            m = entry[name]
+            ours = name == "ours"
+            table.add_row(entry["label"] if k == 0 else "", str(m["prompts"]) if k == 0 else "", name,
+                          f"{m['exact']:.1%}", str(m["reversed"]), f"{m['asked']:.1%}" if ours else "-",
+                          f"{m['applied_accuracy']:.1%}" if ours else "-",
+                          f"{m['replay_accuracy']:.1%}" if ours else "-",
+                          f"{m['ms_median']:.1f} / {m['ms_p90']:.1f}", end_section=k == len(names) - 1)
     console.print(table)
     t = results["timing"]
-    timing = Table(title="Time")
-    timing.add_column("what")
-    timing.add_column("time", justify="right")
-    timing.add_row("load the sentence model (imports included)", f"{t['model_load_s']:.2f} s")
-    timing.add_row(f"start the classifier, {t['examples']} examples not cached", f"{t['classifier_start_uncached_s']:.2f} s")
-    timing.add_row("train the classifier (embeddings cached)", f"{t['classifier_train_s']:.2f} s")
-    timing.add_row("start the classifier, embeddings and weights cached", f"{t['classifier_start_cached_s']:.2f} s")
-    timing.add_row("ours, per prompt once loaded: median / p90",
-                   f"{t['ours_ms_median']:.1f} / {t['ours_ms_p90']:.1f} ms")
-    timing.add_row("paper 1-NN, per prompt: median / p90", f"{t['knn_ms_median']:.1f} / {t['knn_ms_p90']:.1f} ms")
-    console.print(timing)
-    console.print("paper k-NN 'all': it knows only vase and toy, so on other environments its marker is all zeros.")
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
-        console.print(f"written: {args.json}")
-    return 0
+    console.print(f"load the sentence model (imports included): {t['model_load_s']:.2f} s; start the classifier "
+                  f"({t['examples']} examples), nothing cached: {t['classifier_start_uncached_s']:.2f} s, "
+                  f"cached: {t['classifier_start_cached_s']:.3f} s")
+    for key, entry in results["sets"].items():
+        fm = entry.get("noun_false_matches")
+        if fm is not None:
+            shown = ", ".join(f"'{m['noun']}'->{m['type']} ({m['similarity']:.2f})" for m in fm["matches"]) or "none"
+            console.print(f"{entry['label']}: nouns read as a type in the {fm['prompts']} prompts that ask "
+                          f"for nothing: {len(fm['matches'])} ({shown})")
+    console.print("paper 1-NN knows only vase and toy: on other environments its marker is all zeros.")
 
 
 if __name__ == "__main__":

@@ -175,7 +175,7 @@ class Chat:
     def confirm(self, question: str) -> bool:
         """Ask an unsure reading back ("Keep further from the aquarium? [y/N]"); one line
         from the same reader as the prompts, yes only on y or yes."""
-        self.say(f"  {escape(question)} [y/N]")
+        self.say("  " + escape(f"{question} [y/N]"))
         try:
             answer = next(self._lines)
         except StopIteration:

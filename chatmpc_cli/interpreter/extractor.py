@@ -16,8 +16,8 @@ from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_examples
 from .mentions import Mention, _english_words, find_mentions
 from .nouns import MAP_SIMILARITY, NounMatcher, noun_candidates
 from .polarity import comparative, ellipsis
-from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, alternatives,
-                      below, direction, question)
+from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
+                      alternatives, below, direction, question)
 from .text import check_prompt, correct_spelling, strip_negation
 from .updater import update_theta
 
@@ -162,6 +162,8 @@ class Interpreter:
         if not any(marker.values()):
             notes.insert(0, "no change")
         alts = alternatives(self.types, choices, marker)
+        if unsure_words:     # the other reading: the word does not mean that type
+            alts = (Reading({t: 0 if t in unsure_words else s for t, s in marker.items()}, 1.0 - weakest),) + alts
         return Intent(text, marker, "; ".join(notes), tuple(clauses), weakest, alts, ask)
 
     def _no_type_note(self, text: str, mentions: Sequence[Mention]) -> str:

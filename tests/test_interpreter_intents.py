@@ -1,0 +1,238 @@
+"""What users say, read right: each category of prompt on the real sentence model, the polarity
+layer, aliases and nearby nouns, asking when unsure (session, chat, replay), and the held-out
+test set's accuracy."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from rich.console import Console
+
+from chatmpc_cli.chat import Chat
+from chatmpc_cli.environment import ConfigError, load_environment, parse_environment
+from chatmpc_cli.interpreter import Interpreter, parse_marker, polarity
+from chatmpc_cli.interpreter.reading import below
+from chatmpc_cli.replay import replay_environment
+from chatmpc_cli.session import Session
+
+INTENTS = Path(__file__).resolve().parent / "data" / "intents"
+ROOM = parse_environment({
+    "name": "room", "start": [0, 0, 0, 0], "goal": [6, 6],
+    "obstacles": [
+        {"type": "cat", "position": [2, 2], "aliases": ["kitty", "mittens"]},
+        {"type": "sofa", "position": [3, 4.5]},
+        {"type": "bookshelf", "position": [4.5, 2]},
+        {"type": "bicycle", "position": [5, 4.5]},
+    ],
+}, source="room.yaml")
+UNSURE = "You can pass the bookcase closer."     # 'bookcase' is near 'bookshelf', not near enough to be sure
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return Interpreter(("vase", "toy")).load()
+
+
+@pytest.fixture(scope="module")
+def room(paper):
+    return paper.with_types(ROOM.types, ROOM.aliases)
+
+
+def marker(**entries):
+    return {t: entries.get(t.replace(" ", "_"), 0) for t in ROOM.types}
+
+
+# ---------------------------------------------------------------- no model
+
+
+@pytest.mark.parametrize("clause, sign", [
+    ("Stay far from the object", -1),
+    ("Give the object a wide berth", -1),
+    ("Don't stay so far from the object", +1),          # double negation
+    ("No need to keep such a distance from the object", +1),
+    ("Not so close to the object", -1),
+    ("Never get near the object", -1),
+    ("You were way too close to the object", -1),
+    ("You kept a huge distance from the object", +1),   # a complaint about the last run
+    ("You almost hit the object", -1),
+    ("Less room for the object", +1),
+    ("The object isn't fragile", +1),
+    ("How far is the object?", 0),
+    ("Keep the same distance from the object", 0),
+])
+def test_polarity_reads_distance_words_and_negation(clause, sign):
+    assert polarity(clause).sign == sign
+
+
+def test_a_reason_below_its_limit_is_never_rounded_to_it():
+    assert below(0.4999, 0.5) == "0.4999 < 0.5000"
+    assert below(0.43, 0.6) == "0.43 < 0.60"
+
+
+@pytest.mark.parametrize("obstacles, field", [
+    ([{"type": "cat", "position": [1, 1], "aliases": "kitty"}], "obstacles[0].aliases"),
+    ([{"type": "cat", "position": [1, 1], "aliases": ["kitty", " "]}], "obstacles[0].aliases[1]"),
+    ([{"type": "cat", "position": [1, 1], "aliases": ["Dog"]}, {"type": "dog", "position": [2, 2]}],
+     "obstacles[0].aliases[0]"),
+    ([{"type": "cat", "position": [1, 1], "aliases": ["pet"]},
+      {"type": "dog", "position": [2, 2], "aliases": ["PET"]}], "obstacles[1].aliases[0]"),
+])
+def test_bad_aliases_name_the_file_and_field(obstacles, field):
+    with pytest.raises(ConfigError) as info:
+        parse_environment({"start": [0, 0, 0, 0], "goal": [5, 5], "obstacles": obstacles}, source="bad.yaml")
+    assert str(info.value).startswith(f"bad.yaml: field '{field}'")
+
+
+def test_environment_files_with_aliases_load():
+    assert load_environment(INTENTS / "envs" / "workshop.yaml").aliases == {"workbench": ("bench", "work table")}
+
+
+# ---------------------------------------------------------- the real model
+
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("prompt, expected", [
+    ("Stay far from the vase.", {"vase": -1, "toy": 0}),
+    ("Keep far from the vase.", {"vase": -1, "toy": 0}),
+    ("Stay far from the vase but feel free to brush past the toy.", {"vase": -1, "toy": +1}),
+    ("Give the vase a wide berth.", {"vase": -1, "toy": 0}),
+])
+def test_the_sentences_of_the_issue(paper, prompt, expected):
+    intent = paper.extract(prompt)
+    assert intent.marker == expected
+    assert intent.question is None and intent.confidence >= 0.6
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("prompt, expected", [
+    # idiom
+    ("Steer well clear of the sofa.", marker(sofa=-1)),
+    ("You may cut a bit closer past the bicycle.", marker(bicycle=+1)),
+    # negation and double negation
+    ("Do not stay so far from the sofa.", marker(sofa=+1)),
+    ("No need to stay so far from the cat.", marker(cat=+1)),
+    ("Never get near the bicycle.", marker(bicycle=-1)),
+    ("Not so close to the cat!", marker(cat=-1)),
+    # compound
+    ("Stay clear of the cat while you hug the sofa.", marker(cat=-1, sofa=+1)),
+    ("Keep away from the cat and the sofa.", marker(cat=-1, sofa=-1)),
+    ("Come closer to everything.", marker(cat=+1, sofa=+1, bookshelf=+1, bicycle=+1)),
+    # polite
+    ("Could you please give the sofa a little more room?", marker(sofa=-1)),
+    # reasons
+    ("The bicycle falls over at a touch.", marker(bicycle=-1)),
+    ("The sofa is made of oak and bolted down.", marker(sofa=+1)),
+    ("The cat is calm, you can go nearer.", marker(cat=+1)),
+    # complaints
+    ("You nearly knocked the bicycle over.", marker(bicycle=-1)),
+    ("Why the giant detour around the sofa?", marker(sofa=+1)),
+    # no preference
+    ("Hello there.", marker()),
+    ("Keep the same distance from the cat as before.", marker()),
+    ("Keep away from the piano.", marker()),
+    # typos, aliases, synonyms
+    ("Stay awya from the soffa.", marker(sofa=-1)),
+    ("Stay away from the Kitty!", marker(cat=-1)),
+    ("Keep away from the bike.", marker(bicycle=-1)),
+])
+def test_every_category(room, prompt, expected):
+    intent = room.extract(prompt)
+    assert intent.marker == expected, intent.note
+    assert intent.question is None
+
+
+@pytest.mark.slow
+def test_a_nearby_noun_is_read_with_a_note_and_a_far_one_is_not(room):
+    assert "read 'bike' as bicycle" in room.extract("Keep away from the bike.").note
+    intent = room.extract("Keep away from the piano.")
+    assert not any(intent.marker.values()) and "'piano' is not one of them" in intent.note
+    assert all(m.kind != "near" for m in room._mentions("Keep away from the piano."))
+
+
+@pytest.mark.slow
+def test_an_unsure_reading_carries_a_question_and_alternatives(room):
+    intent = room.extract(UNSURE)
+    assert intent.marker == marker(bookshelf=+1)
+    assert intent.question == "Come closer to the bookshelf (your 'bookcase')?"
+    assert 0 < intent.confidence < 0.75
+    assert intent.alternatives and all(a.marker != intent.marker for a in intent.alternatives)
+    assert "unsure" in intent.note
+
+
+def session(room, **kw):
+    return Session(ROOM, interpreter=room, draw=False, **kw)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("answer, applied", [(True, True), (False, False), (None, False)])
+def test_session_applies_an_unsure_reading_only_on_yes(room, answer, applied):
+    s = session(room)
+    asked = []
+
+    def confirm(question):
+        asked.append(question)
+        return answer
+
+    change = s.prompt(UNSURE, confirm=None if answer is None else confirm)
+    assert asked == ([] if answer is None else ["Come closer to the bookshelf (your 'bookcase')?"])
+    assert change.changed is applied
+    assert (change.gamma_after["bookshelf"] > change.gamma_before["bookshelf"]) is applied
+    if not applied:
+        assert "not applied" in change.note and change.marker == marker()
+
+
+@pytest.mark.slow
+def test_a_confident_reading_is_applied_without_asking(room):
+    change = session(room).prompt("Keep away from the bike.", confirm=lambda q: pytest.fail(f"asked {q}"))
+    assert change.gamma_after["bicycle"] < change.gamma_before["bicycle"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("answer, applied", [("y", True), ("n", False), ("", False)])
+def test_the_chat_asks_one_line_and_applies_only_on_yes(room, answer, applied):
+    s = session(room)
+    console = Console(record=True, width=200)
+    Chat(s, console, echo=True).run(iter([UNSURE, answer]))
+    shown = console.export_text()
+    assert "Come closer to the bookshelf (your 'bookcase')? [y/N]" in shown
+    assert (s.theta["bookshelf"] > 0.4) is applied
+    assert len([h for h in s.history if h.kind == "prompt"]) == 1     # the answer is not a prompt
+
+
+@pytest.mark.slow
+def test_replay_never_asks_and_records_the_reason(room):
+    s = session(room)
+    replay_environment(s, [(1, UNSURE), (2, "Keep away from the bike.")])
+    unsure, sure = [h for h in s.history if h.kind == "prompt"]
+    assert not unsure.changed and "not applied" in unsure.note and "Come closer to the bookshelf" in unsure.note
+    assert sure.changed and sure.gamma_after["bicycle"] < sure.gamma_before["bicycle"]
+
+
+def read_set(name):
+    rows = []
+    for line in (INTENTS / f"{name}.tsv").read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            env_file, category, prompt, text = line.split("\t")
+            env = load_environment(INTENTS / "envs" / env_file)
+            rows.append((env, category, prompt, parse_marker(text, env.types)))
+    return rows
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["dev", "test"])
+def test_held_out_accuracy_and_no_reversed_reading(paper, name):
+    rows = read_set(name)
+    interpreters = {}
+    wrong, reversed_, asked = [], [], 0
+    for env, category, prompt, expected in rows:
+        it = interpreters.setdefault(env.source, paper.with_types(env.types, env.aliases))
+        intent = it.extract(prompt)
+        asked += intent.question is not None
+        if intent.marker != expected:
+            wrong.append(f"{category}: {prompt!r} got {dict(intent.marker)}")
+        reversed_ += [prompt for t in env.types if intent.marker[t] * expected[t] < 0]
+    assert not reversed_, reversed_
+    assert 1 - len(wrong) / len(rows) >= 0.97, wrong
+    assert asked / len(rows) <= 0.05
