@@ -198,7 +198,8 @@ class Session:
 
                 base = self._base_interpreter = Interpreter(types, model=self.model, aliases=aliases)
             same = tuple(base.types) == types and dict(getattr(base, "aliases", {})) == dict(aliases)
-            self._interpreters[key] = base if same else base.with_types(types, aliases)
+            other = base.with_types(types, aliases) if aliases else base.with_types(types)
+            self._interpreters[key] = base if same else other
         return self._interpreters[key]
 
     def load_model(self) -> None:

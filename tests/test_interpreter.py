@@ -313,11 +313,12 @@ def test_typo_is_reported_in_the_note(real):
 
 
 @pytest.mark.slow
-def test_low_confidence_gives_zero_and_says_so(real):
+def test_low_confidence_asks_and_says_why(real):
     strict = Interpreter(PAPER, threshold=0.999).load()
-    intent = strict.extract("Maybe the vase could be treated differently")
-    assert intent.marker == {"vase": 0, "toy": 0}
-    assert "not sure" in intent.note
+    intent = strict.extract("Keep away from the vase")
+    assert intent.marker == {"vase": -1, "toy": 0}             # the reading it would apply ...
+    assert intent.question == "Keep further from the vase?"   # ... once confirmed
+    assert f"confidence {intent.confidence:.3f} < 0.999" in intent.note
 
 
 @pytest.mark.slow

@@ -36,7 +36,12 @@ def test_paper_prompts_as_json_lines_carry_theta():
         "gamma_before": {"vase": 0.4, "toy": 0.4},
         "gamma_after": {"vase": 0.2, "toy": 0.4},
         "note": first["note"],
+        "confidence": first["confidence"],
+        "alternatives": first["alternatives"],
+        "question": None,
     }
+    assert 0.6 <= first["confidence"] <= 1
+    assert all(set(a) == {"marker", "confidence"} and a["marker"] != first["marker"] for a in first["alternatives"])
     assert second["marker"] == {"vase": 0, "toy": 1}
     assert second["gamma_before"] == {"vase": 0.2, "toy": 0.4}
     assert second["gamma_after"] == {"vase": 0.2, "toy": 0.8}
@@ -133,3 +138,17 @@ def test_help_does_not_load_torch():
 
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["0", "False"]
+
+
+def test_an_unsure_reading_is_shown_with_its_question_and_not_applied(tmp_path):
+    env = tmp_path / "shelf.yaml"
+    env.write_text("start: [0, 0, 0, 0]\ngoal: [5, 5]\nobstacles:\n  - {type: bookshelf, position: [2, 2]}\n"
+                   "  - {type: cat, position: [3, 4], aliases: [Mittens]}\n")
+    result = invoke("--env", env, "--json", "You can pass the bookcase closer.", "Keep away from mittens.")
+    assert result.exit_code == 0, result.output
+    unsure, alias = json_lines(result.stdout)
+    assert unsure["question"] == "Come closer to the bookshelf (your 'bookcase')?"
+    assert unsure["marker"] == {"bookshelf": 1, "cat": 0}                    # the reading ...
+    assert unsure["gamma_after"] == unsure["gamma_before"]                   # ... not applied
+    assert "not applied" in unsure["note"] and unsure["confidence"] < 0.75
+    assert alias["question"] is None and alias["marker"] == {"bookshelf": 0, "cat": -1}

@@ -92,11 +92,14 @@ class Interpretation:
 
 
 def below(value: float, limit: float) -> str:
-    """``value < limit`` with as many decimals as it takes to show it (never "0.50 < 0.50")."""
-    for digits in range(2, 7):
-        a, b = f"{value:.{digits}f}", f"{limit:.{digits}f}"
-        if a != b:
-            return f"{a} < {b}"
+    """``value < limit`` with the limit as set and as many decimals as it takes to tell
+    them apart (never "0.50 < 0.50")."""
+    shown = f"{limit:g}"
+    digits = max(2, len(shown.partition(".")[2]))
+    for d in range(digits, 8):
+        text = f"{value:.{d}f}"
+        if float(text) != limit:
+            return f"{text} < {limit:.{max(d, digits)}f}" if d > digits else f"{text} < {limit:.{digits}f}"
     return f"{value!r} < {limit!r}"
 
 
