@@ -1,37 +1,50 @@
 """The classifier: clauses -> probabilities of away / closer / none.
 
-Two experts, multiplied (a product of experts) and renormalised:
+Three experts, multiplied (a product of experts) and renormalised:
 
-* the embedding head: a scikit-learn LogisticRegression on the sentence
+* the token head (``token_head.py``): a small bidirectional GRU with attention
+  over the sentence model's token embeddings of the clause, which can learn
+  negation scope; trained offline, shipped for the default model;
+* the sentence head: a scikit-learn LogisticRegression on the sentence
   embedding of the clause with its negation words taken out, in a block for
   plain or for negated clauses, plus the negation flag (as setfit's
   ``SetFitModel(model_body, model_head=LogisticRegression)``, the body frozen);
 * the polarity layer (``polarity.py``): when the clause's distance, care or
-  contact words point one way, that class gets ``POLARITY_WEIGHT`` and the two
+  contact words point one way, that class gets the polarity weight and the two
   others share the rest.
 
-When the two disagree the product is split between two readings and the
-interpreter asks (``extractor.py``).  The head is trained on the example
-sentences at first start (about a second) and cached on disk with the
-examples' embeddings, keyed by the model and the examples.
+Both heads learn from the same examples: the hand-written clauses, the phrase
+grammar's and the paper's.  When the experts disagree the product is split
+between two readings and the interpreter asks (``extractor.py``).  The shipped
+``prompts/intents/token_head.npz`` holds both heads' weights for the shipped
+examples and the default model; with other examples the sentence head is
+retrained at first start (cached on disk, keyed by the model and the
+examples), and with another model the token head is left out.
 """
 
 from __future__ import annotations
 
 import hashlib
+from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from ..resources import data_path
 from .embedding import Embedder, _cache_dir, _save
 from .examples import CLASSES, _examples_digest
 from .polarity import polarity
 from .text import strip_negation
+from .token_head import TokenHead
 
-_CACHE_VERSION = "4"
-POLARITY_WEIGHT = 0.9     # the polarity vote's share for the class it names
+_CACHE_VERSION = "5"
+POLARITY_WEIGHT = 0.9     # the polarity vote's share for the class it names (without the token head)
 HEAD_C = 3.0              # inverse L2 strength of the logistic regression
 HEAD_POWER = 0.5          # the head's probabilities are softened (its L2 fit is overconfident on few examples)
+# with the token head: the exponents of the two heads and the polarity vote's share
+TOKEN_POWER = 1.0
+SENTENCE_POWER = 0.5
+TOKEN_POLARITY_WEIGHT = 0.8
 
 
 def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:
@@ -85,6 +98,7 @@ class IntentClassifier:
         self.weight = weight
         self.coef: np.ndarray | None = None
         self.intercept: np.ndarray | None = None
+        self.token_head: TokenHead | None = None
 
     def fit(self, X: np.ndarray, labels: Sequence[str]) -> "IntentClassifier":
         from sklearn.linear_model import LogisticRegression   # only to train: a cached head needs numpy alone
@@ -108,22 +122,50 @@ class IntentClassifier:
         P = np.exp(Z)
         return P / P.sum(axis=1, keepdims=True)
 
-    def predict_proba(self, X: np.ndarray, texts: Sequence[str]) -> np.ndarray:
-        """Class probabilities of clauses: their head input X and their text (for the polarity vote)."""
-        P = self.head_proba(X) ** HEAD_POWER * polarity_votes(texts, self.weight)
+    def predict_proba(self, X: np.ndarray, texts: Sequence[str], tokens: Sequence[np.ndarray] | None = None
+                      ) -> np.ndarray:
+        """Class probabilities of clauses: their sentence head input X, their text (for the
+        polarity vote) and, for the token head, their token embeddings."""
+        if self.token_head is not None and tokens is not None:
+            P = (self.head_proba(X) ** SENTENCE_POWER * self.token_head.proba(tokens) ** TOKEN_POWER
+                 * polarity_votes(texts, TOKEN_POLARITY_WEIGHT))
+        else:
+            P = self.head_proba(X) ** HEAD_POWER * polarity_votes(texts, self.weight)
         return P / P.sum(axis=1, keepdims=True)
 
 
 _CLASSIFIERS: dict[tuple[str, str], IntentClassifier] = {}
 
 
+def shipped_head_path() -> Path:
+    return data_path("prompts") / "intents" / "token_head.npz"
+
+
+def _shipped_head(embedder: Embedder, path: Path | None = None) -> TokenHead | None:
+    """The shipped token head, when it was trained for this embedder's model."""
+    fingerprint = getattr(embedder, "fingerprint", None)
+    if fingerprint is None or not hasattr(embedder, "encode_tokens"):
+        return None
+    try:
+        head = TokenHead.load(shipped_head_path() if path is None else path)
+    except (OSError, ValueError, KeyError):
+        return None
+    return head if head.fingerprint == fingerprint else None
+
+
 def _trained_classifier(embedder: Embedder, examples: list[tuple[str, str]]) -> IntentClassifier:
-    key = (embedder.name, _examples_digest(examples))
+    digest = _examples_digest(examples)
+    key = (embedder.name, digest)
     clf = _CLASSIFIERS.get(key)
     if clf is not None:
         return clf
-    path = _cache_dir() / f"classifier-{_cache_key(embedder, examples)}.npz"
     clf = IntentClassifier()
+    clf.token_head = _shipped_head(embedder)
+    if clf.token_head is not None and clf.token_head.digest == digest and clf.token_head.sentence_head:
+        clf.set_weights(*clf.token_head.sentence_head)       # trained with it, for these examples
+        _CLASSIFIERS[key] = clf
+        return clf
+    path = _cache_dir() / f"classifier-{_cache_key(embedder, examples)}.npz"
     try:
         with np.load(path, allow_pickle=False) as saved:
             coef, intercept = saved["coef"], saved["intercept"]

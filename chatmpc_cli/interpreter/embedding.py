@@ -27,10 +27,11 @@ def default_model_path() -> Path:
 class Embedder:
     """A sentence-transformers model on the CPU: sentences -> unit-length embeddings."""
 
-    def __init__(self, model, name: str, identity: str):
+    def __init__(self, model, name: str, identity: str, fingerprint: str | None = None):
         self._model = model
         self.name = name
         self.identity = identity
+        self.fingerprint = fingerprint     # what the model is, wherever it is installed (token_head.py)
         self._lock = threading.Lock()
 
     def encode(self, sentences: Sequence[str]) -> np.ndarray:
@@ -42,6 +43,17 @@ class Embedder:
                 convert_to_numpy=True, normalize_embeddings=True,
             )
         return np.asarray(out, dtype=np.float32)
+
+    def encode_tokens(self, sentences: Sequence[str]) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Unit-length sentence embeddings and each sentence's token embeddings, in one pass."""
+        if not sentences:
+            return np.zeros((0, 1), dtype=np.float32), []
+        with self._lock:
+            out = self._model.encode(list(sentences), batch_size=64, show_progress_bar=False,
+                                     convert_to_numpy=False, output_value=None, normalize_embeddings=True)
+        E = np.stack([o["sentence_embedding"].float().numpy() for o in out]).astype(np.float32)
+        tokens = [o["token_embeddings"][o["attention_mask"].bool()].float().numpy() for o in out]
+        return E, tokens
 
 
 _EMBEDDERS: dict[str, Embedder] = {}
@@ -55,6 +67,19 @@ def _model_identity(path: Path) -> str:
             st = f.stat()
             h.update(f"{f.relative_to(path)}:{st.st_size}:{st.st_mtime_ns};".encode())
     return h.hexdigest()
+
+
+def model_fingerprint(path: Path) -> str:
+    """The model's configuration, vocabulary and weight sizes: the same model gives the same
+    fingerprint wherever it is installed (unlike its identity, which includes file times)."""
+    h = hashlib.sha256()
+    for name in ("config.json", "vocab.txt", "tokenizer.json", "modules.json"):
+        f = path / name
+        if f.is_file():
+            h.update(name.encode() + b":" + f.read_bytes())
+    for f in sorted(path.glob("*.safetensors")) + sorted(path.glob("*.bin")):
+        h.update(f"{f.name}:{f.stat().st_size};".encode())
+    return h.hexdigest()[:32]
 
 
 def _set_torch_threads() -> None:
@@ -127,7 +152,7 @@ def load_embedder(model: str | os.PathLike | None = None) -> Embedder:
             where = str(model) if model is not None else str(path)
             raise ModelError(f"cannot load sentence model {where}: {first[:200]}") from None
         identity = _model_identity(path) if path is not None else f"name:{key}"
-        embedder = Embedder(st, key, identity)
+        embedder = Embedder(st, key, identity, model_fingerprint(path) if path is not None else None)
         _EMBEDDERS[key] = embedder
         return embedder
 

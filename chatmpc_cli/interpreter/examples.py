@@ -10,6 +10,7 @@ from typing import Sequence
 from ..resources import data_path
 from .clauses import split_units
 from .embedding import ModelError
+from .grammar import expand
 from .text import PLACEHOLDER
 
 CLASSES = ("away", "closer", "none")
@@ -41,11 +42,13 @@ def parse_marker(text: str, types: Sequence[str] | None = None) -> dict[str, int
 _PRONOUN_SLOT = re.compile(r"\b(?:the|a|this|that|your|my)\s+\{obj\}(?!')", re.IGNORECASE)
 
 
-def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
+def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tuple[str, str]]:
     """The training clauses, placeholder-normalised, as (text, class) pairs.
 
     ``intents/<class>.txt`` hold one clause per line with ``{obj}`` for the type;
-    ``paper_table1.tsv`` holds the paper's prompts with their markers.
+    ``intents/grammar.txt`` is the phrase grammar (``grammar.py``), each of its
+    clauses cut as the interpreter cuts a prompt; ``paper_table1.tsv`` holds the
+    paper's prompts with their markers.
     """
     folder = data_path("prompts") if folder is None else Path(folder)
     examples: list[tuple[str, str]] = []
@@ -61,6 +64,12 @@ def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
                 pronoun = _PRONOUN_SLOT.sub("it", line.replace("the {obj}'s", "its"))
                 if "{obj}" not in pronoun and pronoun != line:
                     examples.append((" ".join(pronoun.split()), label))
+    rules = folder / "intents" / "grammar.txt"
+    if grammar and rules.is_file():
+        for line, label in expand(rules):
+            text = " ".join(line.replace("{obj}", PLACEHOLDER).split())
+            units, _ = split_units(text, [PLACEHOLDER])
+            examples.append((units[0].text if len(units) == 1 else text, label))
     paper = folder / "paper_table1.tsv"
     if paper.is_file():
         for line in paper.read_text(encoding="utf-8").splitlines():

@@ -58,6 +58,7 @@ class Interpreter:
         self._embedder: Embedder | None = embedder
         self._classifier: IntentClassifier | None = None
         self._words: dict[str, int] = {}
+        self._noun_words: dict[str, int] = {}
         self._nouns: NounMatcher | None = None
 
     def load(self) -> "Interpreter":
@@ -68,15 +69,18 @@ class Interpreter:
             self._classifier = _trained_classifier(embedder, examples)
             self._embedder = embedder
             self._words = example_words(examples)
+            # words that never name a type: those of the hand-written examples (robot, goal, room ...);
+            # the grammar's (baby, bottles, patient ...) may
+            self._noun_words = example_words(load_examples(self._examples_folder, grammar=False))
         if self._nouns is None:
-            self._nouns = NounMatcher(self._embedder.encode, self.types)
+            self._nouns = NounMatcher(self._embedder.encode, self.types, self.aliases)
         return self
 
     def with_types(self, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None) -> "Interpreter":
         """The same model and classifier for another environment's types (and aliases)."""
         other = Interpreter(types, self.model, self.threshold, self._examples_folder, self._embedder, aliases,
                             self.margin)
-        other._classifier, other._words = self._classifier, self._words
+        other._classifier, other._words, other._noun_words = self._classifier, self._words, self._noun_words
         return other
 
     def classify(self, texts: Sequence[str]) -> np.ndarray:
@@ -87,8 +91,15 @@ class Interpreter:
             return np.zeros((0, len(CLASSES)))
         texts = [correct_spelling(t, self._words, _english_words()) for t in texts]
         stripped = [strip_negation(t) for t in texts]
-        E = self._embedder.encode([t for t, _ in stripped])
-        return self._classifier.predict_proba(features(E, [n for _, n in stripped]), texts)
+        if self._classifier.token_head is None:
+            E = self._embedder.encode([t for t, _ in stripped])
+            return self._classifier.predict_proba(features(E, [n for _, n in stripped]), texts)
+        # one pass of the model: the clauses (token head) and the negation-stripped ones (sentence head)
+        unique = list(dict.fromkeys(texts + [t for t, _ in stripped]))
+        E, tokens = self._embedder.encode_tokens(unique)
+        row = {t: i for i, t in enumerate(unique)}
+        X = features(E[[row[t] for t, _ in stripped]], [n for _, n in stripped])
+        return self._classifier.predict_proba(X, texts, [tokens[row[t]] for t in texts])
 
     def _classify_units(self, units: Sequence[Unit]) -> list[np.ndarray]:
         """Class probabilities per unit: the unit as a whole, or the one of its clauses
@@ -114,7 +125,7 @@ class Interpreter:
     def _mentions(self, text: str) -> list[Mention]:
         mentions = find_mentions(text, self.types, self.aliases)
         if self._nouns is not None:
-            mentions += self._nouns.mentions(text, mentions, self._words)
+            mentions += self._nouns.mentions(text, mentions, self._noun_words)
         return mentions
 
     def extract(self, prompt: str) -> Intent:
@@ -169,7 +180,7 @@ class Interpreter:
     def _no_type_note(self, text: str, mentions: Sequence[Mention]) -> str:
         note = f"no change: the prompt names none of the obstacle types here ({', '.join(self.types)})"
         taken = {k for m in mentions for k in range(m.start, m.end)}
-        strangers = [w for _, _, w in noun_candidates(text, taken, self._words)]
+        strangers = [w for _, _, w in noun_candidates(text, taken, self._noun_words)]
         if strangers:
             note += f"; '{strangers[0]}' is not one of them"
         return note

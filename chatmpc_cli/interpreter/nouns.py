@@ -15,7 +15,7 @@ example sentences (robot, goal, distance, room ...) or a function word.
 
 from __future__ import annotations
 
-from typing import Callable, Collection, Sequence
+from typing import Callable, Collection, Mapping, Sequence
 
 import numpy as np
 
@@ -60,11 +60,14 @@ def _unknown(word: str, dictionary: Collection[str]) -> bool:
 class NounMatcher:
     """Nearest type of a noun in the embedding space; embeddings are cached."""
 
-    def __init__(self, encode: Callable[[Sequence[str]], np.ndarray], types: Sequence[str]):
+    def __init__(self, encode: Callable[[Sequence[str]], np.ndarray], types: Sequence[str],
+                 aliases: Mapping[str, Sequence[str]] | None = None):
         self._encode = encode
         self.types = tuple(types)
         self._cache: dict[str, np.ndarray] = {}
-        self._types = self._vectors(self.types)
+        # every name of a type (its own and its aliases'): a noun is as near a type as to its nearest name
+        self._names = [(k, name) for k, t in enumerate(self.types) for name in (t, *(aliases or {}).get(t, ()))]
+        self._types = self._vectors([name for _, name in self._names])
 
     def _vectors(self, words: Sequence[str]) -> np.ndarray:
         missing = [w for w in dict.fromkeys(w.lower() for w in words) if w not in self._cache]
@@ -79,7 +82,10 @@ class NounMatcher:
         """For each noun: the nearest type, its similarity, and the second-nearest's."""
         if not nouns:
             return []
-        S = self._vectors(nouns) @ self._types.T
+        by_name = self._vectors(nouns) @ self._types.T
+        S = np.full((len(nouns), len(self.types)), -1.0)
+        for j, (k, _) in enumerate(self._names):
+            S[:, k] = np.maximum(S[:, k], by_name[:, j])
         out = []
         for row in S:
             order = np.argsort(-row)

@@ -1,0 +1,168 @@
+"""The token head: a small network over the sentence model's token embeddings.
+
+A sentence embedding (the mean over tokens) hardly moves when "don't" is added
+or when "so far" becomes "so close"; the model's contextual token embeddings
+do carry it.  The token head reads them with a bidirectional GRU (which can
+learn where a negation's scope ends), pools the GRU's states with a learned
+attention, and classifies [pooled states, mean token embedding] as away /
+closer / none with a small MLP.  A few such networks trained from different
+seeds are averaged.
+
+It is trained offline on the example sentences and the phrase grammar
+(``scripts/train_token_head.py``, torch); the weights (a few hundred KB) ship
+in ``prompts/intents/token_head.npz`` together with the fingerprint of the
+sentence model they were trained for.  Running them needs numpy only.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+HIDDEN = 64
+EPOCHS = 20
+SEEDS = (0, 1, 2)
+_PARAMS = ("ih_f", "hh_f", "bih_f", "bhh_f", "ih_b", "hh_b", "bih_b", "bhh_b", "att_w", "att_b",
+           "w1", "b1", "w2", "b2")
+
+
+def _sigmoid(x: np.ndarray) -> np.ndarray:
+    return 0.5 * (1.0 + np.tanh(0.5 * x))
+
+
+def _gru(X: np.ndarray, w_ih: np.ndarray, w_hh: np.ndarray, b_ih: np.ndarray, b_hh: np.ndarray) -> np.ndarray:
+    """torch.nn.GRU's recurrence (gates r, z, n) over the rows of X; the states, one per row."""
+    H = w_hh.shape[1]
+    G = X @ w_ih.T + b_ih
+    h = np.zeros(H, dtype=X.dtype)
+    out = np.empty((X.shape[0], H), dtype=X.dtype)
+    for t in range(X.shape[0]):
+        g = w_hh @ h + b_hh
+        r = _sigmoid(G[t, :H] + g[:H])
+        z = _sigmoid(G[t, H:2 * H] + g[H:2 * H])
+        n = np.tanh(G[t, 2 * H:] + r * g[2 * H:])
+        h = (1.0 - z) * n + z * h
+        out[t] = h
+    return out
+
+
+def _member_logits(p: dict[str, np.ndarray], X: np.ndarray) -> np.ndarray:
+    fwd = _gru(X, p["ih_f"], p["hh_f"], p["bih_f"], p["bhh_f"])
+    bwd = _gru(X[::-1], p["ih_b"], p["hh_b"], p["bih_b"], p["bhh_b"])[::-1]
+    S = np.hstack([fwd, bwd])
+    s = S @ p["att_w"] + p["att_b"]
+    a = np.exp(s - s.max())
+    a /= a.sum()
+    z = np.concatenate([a @ S, X.mean(axis=0)])
+    return np.tanh(z @ p["w1"].T + p["b1"]) @ p["w2"].T + p["b2"]
+
+
+class TokenHead:
+    """Averaged token-head networks; ``fingerprint`` names the sentence model, ``digest`` the training data."""
+
+    def __init__(self, members: Sequence[dict[str, np.ndarray]], fingerprint: str, digest: str,
+                 sentence_head: tuple[np.ndarray, np.ndarray] | None = None):
+        self.members = [{k: np.asarray(m[k], dtype=np.float32) for k in _PARAMS} for m in members]
+        self.fingerprint = fingerprint
+        self.digest = digest
+        self.sentence_head = sentence_head     # the sentence head's (coef, intercept), trained on the same examples
+
+    def proba(self, tokens: Sequence[np.ndarray]) -> np.ndarray:
+        """Class probabilities (rows in CLASSES order) of clauses given their token embeddings."""
+        out = np.zeros((len(tokens), 3))
+        for i, X in enumerate(tokens):
+            X = np.asarray(X, dtype=np.float32)
+            for p in self.members:
+                z = _member_logits(p, X)
+                e = np.exp(z - z.max())
+                out[i] += e / e.sum()
+        return out / max(len(self.members), 1)
+
+    def save(self, path: Path) -> None:
+        arrays = {f"m{k}_{name}": m[name].astype(np.float16) for k, m in enumerate(self.members) for name in _PARAMS}
+        if self.sentence_head is not None:
+            arrays["sentence_coef"], arrays["sentence_intercept"] = self.sentence_head
+        np.savez_compressed(path, fingerprint=np.array(self.fingerprint), digest=np.array(self.digest), **arrays)
+
+    @classmethod
+    def load(cls, path: Path) -> "TokenHead":
+        """Raises OSError, ValueError or KeyError when the file is missing or not a token head."""
+        with np.load(path, allow_pickle=False) as f:
+            count = len({k.split("_", 1)[0] for k in f.files if k.startswith("m")})
+            members = [{name: f[f"m{k}_{name}"] for name in _PARAMS} for k in range(count)]
+            if not members:
+                raise ValueError(f"{path}: no networks in it")
+            sentence = (f["sentence_coef"], f["sentence_intercept"]) if "sentence_coef" in f.files else None
+            return cls(members, str(f["fingerprint"]), str(f["digest"]), sentence)
+
+
+def train(tokens: Sequence[np.ndarray], labels: Sequence[int], fingerprint: str, digest: str,
+          seeds: Sequence[int] = SEEDS, epochs: int = EPOCHS, progress: Callable[[str], None] | None = None
+          ) -> TokenHead:
+    """Train one network per seed with torch (AdamW, class-balanced cross-entropy, input dropout)."""
+    return TokenHead([_train_one(tokens, labels, seed, epochs, progress) for seed in seeds], fingerprint, digest)
+
+
+def _train_one(tokens, labels, seed, epochs, progress):
+    import torch
+    from torch import nn
+
+    torch.manual_seed(seed)
+    D = tokens[0].shape[1]
+
+    class Net(nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.drop = nn.Dropout(0.1)
+            self.rnn = nn.GRU(D, HIDDEN, batch_first=True, bidirectional=True)
+            self.att = nn.Linear(2 * HIDDEN, 1)
+            self.l1, self.l2 = nn.Linear(2 * HIDDEN + D, 64), nn.Linear(64, 3)
+
+        def forward(self, X, mask):
+            X = self.drop(X)
+            S, _ = self.rnn(X)
+            s = self.att(S).squeeze(-1).masked_fill(~mask, -1e9)
+            a = torch.softmax(s, -1)
+            mean = (X * mask.unsqueeze(-1)).sum(1) / mask.sum(1, keepdim=True)
+            return self.l2(torch.tanh(self.l1(torch.cat([(a.unsqueeze(-1) * S).sum(1), mean], -1))))
+
+    net = Net()
+    opt = torch.optim.AdamW(net.parameters(), lr=2e-3, weight_decay=1e-4)
+    y = torch.tensor(np.asarray(labels))
+    counts = np.bincount(y.numpy(), minlength=3).astype(np.float32)
+    loss_fn = nn.CrossEntropyLoss(weight=torch.tensor(counts.sum() / (3 * np.maximum(counts, 1))))
+    rng = np.random.default_rng(seed)
+    order = np.arange(len(y))
+    for epoch in range(epochs):
+        rng.shuffle(order)
+        net.train()
+        for b in range(0, len(order), 64):
+            idx = order[b:b + 64]
+            X, M = _pad([tokens[i] for i in idx])
+            loss = loss_fn(net(torch.from_numpy(X), torch.from_numpy(M)), y[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        if progress:
+            progress(f"seed {seed}: epoch {epoch + 1}/{epochs}, loss {float(loss.detach()):.3f}")
+    r = net.rnn
+    t = {n: v.detach().numpy() for n, v in r.named_parameters()}
+    return {
+        "ih_f": t["weight_ih_l0"], "hh_f": t["weight_hh_l0"], "bih_f": t["bias_ih_l0"], "bhh_f": t["bias_hh_l0"],
+        "ih_b": t["weight_ih_l0_reverse"], "hh_b": t["weight_hh_l0_reverse"], "bih_b": t["bias_ih_l0_reverse"],
+        "bhh_b": t["bias_hh_l0_reverse"], "att_w": net.att.weight.detach().numpy()[0],
+        "att_b": net.att.bias.detach().numpy()[0], "w1": net.l1.weight.detach().numpy(),
+        "b1": net.l1.bias.detach().numpy(), "w2": net.l2.weight.detach().numpy(), "b2": net.l2.bias.detach().numpy(),
+    }
+
+
+def _pad(arrays):
+    T = max(len(a) for a in arrays)
+    X = np.zeros((len(arrays), T, arrays[0].shape[1]), np.float32)
+    M = np.zeros((len(arrays), T), bool)
+    for i, a in enumerate(arrays):
+        X[i, :len(a)] = a
+        M[i, :len(a)] = True
+    return X, M
