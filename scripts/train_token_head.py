@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 from chatmpc_cli.interpreter import CLASSES, load_embedder, load_examples, strip_negation  # noqa: E402
 from chatmpc_cli.interpreter.classifier import IntentClassifier, features  # noqa: E402
 from chatmpc_cli.interpreter.examples import _examples_digest  # noqa: E402
-from chatmpc_cli.interpreter.token_head import EPOCHS, SEEDS, train  # noqa: E402
+from chatmpc_cli.interpreter.token_head import DROPOUT, EPOCHS, SEEDS, SMOOTHING, WEIGHT_DECAY, train  # noqa: E402
 
 
 def main(argv=None) -> int:
@@ -33,6 +33,9 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "prompts" / "intents" / "token_head.npz")
     parser.add_argument("--seeds", default=",".join(map(str, SEEDS)))
     parser.add_argument("--epochs", type=int, default=EPOCHS)
+    parser.add_argument("--dropout", type=float, default=DROPOUT)
+    parser.add_argument("--smoothing", type=float, default=SMOOTHING)
+    parser.add_argument("--weight-decay", type=float, default=WEIGHT_DECAY)
     parser.add_argument("--cache", type=Path, help="keep the examples' embeddings in this file for the next run")
     args = parser.parse_args(argv)
     try:
@@ -56,7 +59,8 @@ def main(argv=None) -> int:
     sentence = IntentClassifier().fit(features(E[[row[t] for t, _ in stripped]], [n for _, n in stripped]), labels)
     head = train([tokens[row[t]] for t in texts], [CLASSES.index(label) for label in labels], embedder.fingerprint,
                  _examples_digest(examples), seeds=seeds, epochs=args.epochs,
-                 progress=lambda line: print(line, flush=True))
+                 progress=lambda line: print(line, flush=True), dropout=args.dropout, smoothing=args.smoothing,
+                 weight_decay=args.weight_decay)
     head.sentence_head = (sentence.coef, sentence.intercept)
     head.save(args.out)
     print(f"written: {args.out} ({args.out.stat().st_size // 1024} KB, {len(seeds)} networks)")

@@ -17,6 +17,7 @@ _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
 _COORD_LINKS = {"and", "or", "nor", ",", "&"}
+_LIST_END = {"", ",", ":", "and", "or", "nor", "&", "as", "too", "both", "all", "please", "alike", "\u2014", "-", ")"}
 _BARE_WORDS = {"the", "a", "an", "both", "my", "your", "our", "his", "her", "its", "their", "this", "that",
                "these", "those", "too", "also", "as", "well", "either", "neither", "nor", "of", "with",
                "plus", "and", "or", "then", "please", "so", "for", "about", "to", "same", "goes"}
@@ -55,9 +56,15 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     # "the vase and the toy": a list of types is one noun phrase, not two clauses
     no_split: set[int] = set()
     spans = sorted({(m.start, m.end) for m in mentions})
+    starts = {s for s, _ in spans}
     for (s1, e1), (s2, e2) in zip(spans, spans[1:]):
         between = [tokens[k].low for k in range(e1, s2)]
         if between and all(w in _COORD_WORDS for w in between) and any(w in _COORD_LINKS for w in between):
+            # "the stove, the bin and the chair" is a list; "the stove, the bin was fine" two clauses
+            after = tokens[e2].low if e2 < len(tokens) else ""
+            comma_only = not any(w in _COORD_LINKS - {","} for w in between)
+            if comma_only and not (after in _LIST_END or e2 in starts or _HARD.match(after)):
+                continue
             no_split.update(range(e1, s2))
 
     segments: list[_Segment] = []

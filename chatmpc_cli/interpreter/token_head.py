@@ -22,10 +22,32 @@ from typing import Callable, Sequence
 import numpy as np
 
 HIDDEN = 64
-EPOCHS = 20
+EPOCHS = 6
 SEEDS = (0, 1, 2)
+DROPOUT = 0.25            # on the token embeddings, while training
+SMOOTHING = 0.1           # label smoothing: the grammar's labels are clean, real prompts are not
+WEIGHT_DECAY = 1e-3
 _PARAMS = ("ih_f", "hh_f", "bih_f", "bhh_f", "ih_b", "hh_b", "bih_b", "bhh_b", "att_w", "att_b",
            "w1", "b1", "w2", "b2")
+
+
+_CONTROLLER = None
+
+
+def _one_blas_thread():
+    """Small matrix products run on one BLAS thread: on a busy machine, several threads make
+    them ~20x slower."""
+    global _CONTROLLER
+    try:
+        if _CONTROLLER is None:
+            from threadpoolctl import ThreadpoolController
+
+            _CONTROLLER = ThreadpoolController()
+        return _CONTROLLER.limit(limits=1, user_api="blas")
+    except Exception:  # pragma: no cover - threadpoolctl missing or unable to tell
+        import contextlib
+
+        return contextlib.nullcontext()
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -68,17 +90,62 @@ class TokenHead:
         self.fingerprint = fingerprint
         self.digest = digest
         self.sentence_head = sentence_head     # the sentence head's (coef, intercept), trained on the same examples
+        self._stack = None
 
     def proba(self, tokens: Sequence[np.ndarray]) -> np.ndarray:
         """Class probabilities (rows in CLASSES order) of clauses given their token embeddings."""
-        out = np.zeros((len(tokens), 3))
-        for i, X in enumerate(tokens):
-            X = np.asarray(X, dtype=np.float32)
-            for p in self.members:
-                z = _member_logits(p, X)
-                e = np.exp(z - z.max())
-                out[i] += e / e.sum()
-        return out / max(len(self.members), 1)
+        if not len(tokens):
+            return np.zeros((0, 3))
+        with _one_blas_thread():
+            return self._proba(tokens)
+
+    def _proba(self, tokens: Sequence[np.ndarray]) -> np.ndarray:
+        # all clauses, networks and directions at once: one matrix product per time step
+        lengths = np.array([len(x) for x in tokens])
+        B, T = len(tokens), int(lengths.max())
+        W_in, W_hh, b_ih, b_hh = self._stacked
+        K, H = W_hh.shape[0], W_hh.shape[2]
+        X = np.concatenate([np.asarray(x, np.float32) for x in tokens])
+        Gc = (X @ W_in).reshape(len(X), K, 3 * H) + b_ih       # every token, every network and direction
+        G = np.zeros((K, B, T, 3 * H), np.float32)
+        starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+        for i, (o, n_i) in enumerate(zip(starts, lengths)):
+            block = Gc[o:o + n_i].transpose(1, 0, 2)
+            G[0::2, i, :n_i] = block[0::2]
+            G[1::2, i, :n_i] = block[1::2, ::-1]                # the backward direction reads the clause reversed
+        mask = np.arange(T)[None, :] < lengths[:, None]
+        mean = np.stack([X[o:o + n_i].mean(axis=0) for o, n_i in zip(starts, lengths)])
+        h = np.zeros((K, B, H), np.float32)
+        S = np.zeros((K, B, T, H), np.float32)
+        for t in range(T):
+            g = np.matmul(h, W_hh.transpose(0, 2, 1)) + b_hh[:, None]
+            r = _sigmoid(G[:, :, t, :H] + g[..., :H])
+            z = _sigmoid(G[:, :, t, H:2 * H] + g[..., H:2 * H])
+            n = np.tanh(G[:, :, t, 2 * H:] + r * g[..., 2 * H:])
+            h = (1.0 - z) * n + z * h
+            S[:, :, t] = h
+        for i, n_i in enumerate(lengths):              # the backward states in the clause's order
+            S[1::2, i, :n_i] = S[1::2, i, :n_i][:, ::-1]
+        out = np.zeros((B, 3))
+        for k, p in enumerate(self.members):
+            states = np.concatenate([S[2 * k], S[2 * k + 1]], axis=-1)          # B, T, 2H
+            a = np.where(mask, states @ p["att_w"] + p["att_b"], -np.inf)
+            a = np.exp(a - a.max(axis=1, keepdims=True))
+            a /= a.sum(axis=1, keepdims=True)
+            z = np.concatenate([np.einsum("bt,bth->bh", a, states), mean], axis=1)
+            logits = np.tanh(z @ p["w1"].T + p["b1"]) @ p["w2"].T + p["b2"]
+            e = np.exp(logits - logits.max(axis=1, keepdims=True))
+            out += e / e.sum(axis=1, keepdims=True)
+        return out / len(self.members)
+
+    @property
+    def _stacked(self):
+        if self._stack is None:
+            order = [(p, d) for p in self.members for d in ("f", "b")]
+            W_in = np.concatenate([p[f"ih_{d}"].T for p, d in order], axis=1)          # D x (K * 3H)
+            self._stack = (np.ascontiguousarray(W_in),) + tuple(
+                np.stack([p[f"{name}_{d}"] for p, d in order]) for name in ("hh", "bih", "bhh"))
+        return self._stack
 
     def save(self, path: Path) -> None:
         arrays = {f"m{k}_{name}": m[name].astype(np.float16) for k, m in enumerate(self.members) for name in _PARAMS}
@@ -99,13 +166,15 @@ class TokenHead:
 
 
 def train(tokens: Sequence[np.ndarray], labels: Sequence[int], fingerprint: str, digest: str,
-          seeds: Sequence[int] = SEEDS, epochs: int = EPOCHS, progress: Callable[[str], None] | None = None
-          ) -> TokenHead:
-    """Train one network per seed with torch (AdamW, class-balanced cross-entropy, input dropout)."""
-    return TokenHead([_train_one(tokens, labels, seed, epochs, progress) for seed in seeds], fingerprint, digest)
+          seeds: Sequence[int] = SEEDS, epochs: int = EPOCHS, progress: Callable[[str], None] | None = None,
+          dropout: float = DROPOUT, smoothing: float = SMOOTHING, weight_decay: float = WEIGHT_DECAY) -> TokenHead:
+    """Train one network per seed with torch (AdamW, class-balanced cross-entropy with label
+    smoothing, input dropout)."""
+    return TokenHead([_train_one(tokens, labels, seed, epochs, progress, dropout, smoothing, weight_decay)
+                      for seed in seeds], fingerprint, digest)
 
 
-def _train_one(tokens, labels, seed, epochs, progress):
+def _train_one(tokens, labels, seed, epochs, progress, dropout, smoothing, weight_decay):
     import torch
     from torch import nn
 
@@ -115,7 +184,7 @@ def _train_one(tokens, labels, seed, epochs, progress):
     class Net(nn.Module):
         def __init__(self):
             super().__init__()
-            self.drop = nn.Dropout(0.1)
+            self.drop = nn.Dropout(dropout)
             self.rnn = nn.GRU(D, HIDDEN, batch_first=True, bidirectional=True)
             self.att = nn.Linear(2 * HIDDEN, 1)
             self.l1, self.l2 = nn.Linear(2 * HIDDEN + D, 64), nn.Linear(64, 3)
@@ -129,10 +198,11 @@ def _train_one(tokens, labels, seed, epochs, progress):
             return self.l2(torch.tanh(self.l1(torch.cat([(a.unsqueeze(-1) * S).sum(1), mean], -1))))
 
     net = Net()
-    opt = torch.optim.AdamW(net.parameters(), lr=2e-3, weight_decay=1e-4)
+    opt = torch.optim.AdamW(net.parameters(), lr=2e-3, weight_decay=weight_decay)
     y = torch.tensor(np.asarray(labels))
     counts = np.bincount(y.numpy(), minlength=3).astype(np.float32)
-    loss_fn = nn.CrossEntropyLoss(weight=torch.tensor(counts.sum() / (3 * np.maximum(counts, 1))))
+    loss_fn = nn.CrossEntropyLoss(weight=torch.tensor(counts.sum() / (3 * np.maximum(counts, 1))),
+                                  label_smoothing=smoothing)
     rng = np.random.default_rng(seed)
     order = np.arange(len(y))
     for epoch in range(epochs):
