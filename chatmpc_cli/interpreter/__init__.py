@@ -15,14 +15,16 @@ How f_int works:
 2. Cut the prompt into clauses ("but", "and", ";", ",", ...) and give every
    clause the types it talks about; a clause without a type ("it breaks
    easily") belongs to its neighbour (:func:`split_units`).
-3. Replace each type name by a neutral placeholder, take the negation words
-   out (remembering that they were there), embed the clause with a
-   sentence-transformers model and classify the embedding as *away*, *closer*
-   or *none* with a classifier (logistic regression averaged with a
-   nearest-neighbour vote) trained on the example sentences in ``prompts/``
-   (:class:`IntentClassifier`).
-4. A clause classified with low confidence gives 0 and a note; so does a
-   prompt that names no known type.
+3. Replace each type name by a neutral placeholder and classify each clause
+   as *away*, *closer* or *none* with three experts multiplied: a small
+   network over the sentence model's token embeddings (the token head,
+   trained offline), a logistic regression on the clause's sentence embedding
+   with its negation words taken out, and the polarity layer's reading of its
+   distance, care and contact words (:class:`IntentClassifier`).  Both heads
+   learn from the example sentences in ``prompts/intents/`` (hand-written
+   clauses and the phrase grammar) and the paper's Table I.
+4. A reading that is not confident carries a question to ask before it is
+   applied; a prompt that names no known type gives 0 and a note.
 
 The modules, in the order a prompt meets them:
 
@@ -31,6 +33,8 @@ The modules, in the order a prompt meets them:
     clauses.py      one clause per type it is about
     embedding.py    the sentence model (offline), caches
     examples.py     the example sentences the classifier learns from
+    grammar.py      the phrase grammar that writes most of them
+    token_head.py   the network over token embeddings (numpy; trained by scripts/train_token_head.py)
     classifier.py   embeddings -> away / closer / none
     extractor.py    f_int, and the Interpreter A = f_up o f_int
     updater.py      f_up

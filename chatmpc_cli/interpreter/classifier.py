@@ -41,10 +41,11 @@ _CACHE_VERSION = "5"
 POLARITY_WEIGHT = 0.9     # the polarity vote's share for the class it names (without the token head)
 HEAD_C = 3.0              # inverse L2 strength of the logistic regression
 HEAD_POWER = 0.5          # the head's probabilities are softened (its L2 fit is overconfident on few examples)
-# with the token head: the exponents of the two heads and the polarity vote's share
+# with the token head (chosen on the dev sets): the exponents of the two heads and the polarity vote's share
 TOKEN_POWER = 1.0
-SENTENCE_POWER = 0.5
-TOKEN_POLARITY_WEIGHT = 0.8
+TOKEN_POWER_WITHOUT_CUE = 0.3     # clauses with no direction word: reasons, facts
+SENTENCE_POWER = 0.7
+TOKEN_POLARITY_WEIGHT = 0.9
 
 
 def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:
@@ -127,8 +128,12 @@ class IntentClassifier:
         """Class probabilities of clauses: their sentence head input X, their text (for the
         polarity vote) and, for the token head, their token embeddings."""
         if self.token_head is not None and tokens is not None:
-            P = (self.head_proba(X) ** SENTENCE_POWER * self.token_head.proba(tokens) ** TOKEN_POWER
-                 * polarity_votes(texts, TOKEN_POLARITY_WEIGHT))
+            V = polarity_votes(texts, TOKEN_POLARITY_WEIGHT)
+            # without a direction word the clause is a reason or a fact ("it is made of thin glass"):
+            # what the grammar taught the token head about those is narrow, so it counts for less
+            cue = V.max(axis=1, keepdims=True) > 1.0 / len(CLASSES) + 1e-9
+            power = np.where(cue, TOKEN_POWER, TOKEN_POWER_WITHOUT_CUE)
+            P = self.head_proba(X) ** SENTENCE_POWER * self.token_head.proba(tokens) ** power * V
         else:
             P = self.head_proba(X) ** HEAD_POWER * polarity_votes(texts, self.weight)
         return P / P.sum(axis=1, keepdims=True)

@@ -66,10 +66,7 @@ def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tupl
                     examples.append((" ".join(pronoun.split()), label))
     rules = folder / "intents" / "grammar.txt"
     if grammar and rules.is_file():
-        for line, label in expand(rules):
-            text = " ".join(line.replace("{obj}", PLACEHOLDER).split())
-            units, _ = split_units(text, [PLACEHOLDER])
-            examples.append((units[0].text if len(units) == 1 else text, label))
+        examples.extend(_grammar_examples(rules))
     paper = folder / "paper_table1.tsv"
     if paper.is_file():
         for line in paper.read_text(encoding="utf-8").splitlines():
@@ -84,6 +81,33 @@ def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tupl
                     label = {v: k for k, v in MARKER_OF_CLASS.items()}[values.pop()]
                     examples.append((unit.text, label))
     return examples
+
+
+_GRAMMAR_VERSION = "1"     # bump when expand() or the clause splitter changes what the grammar gives
+
+
+def _grammar_examples(rules: Path) -> list[tuple[str, str]]:
+    """The grammar's clauses, cut as the interpreter cuts a prompt; cached on disk (a second
+    or two to compute), keyed by the grammar file."""
+    import json
+
+    from .embedding import _cache_dir, _save
+
+    digest = hashlib.sha256(_GRAMMAR_VERSION.encode() + rules.read_bytes()).hexdigest()[:32]
+    path = _cache_dir() / f"grammar-{digest}.json"
+    try:
+        cached = json.loads(path.read_text(encoding="utf-8"))
+        if isinstance(cached, list) and all(isinstance(r, list) and len(r) == 2 for r in cached):
+            return [(str(t), str(label)) for t, label in cached]
+    except (OSError, ValueError):
+        pass
+    out = []
+    for line, label in expand(rules):
+        text = " ".join(line.replace("{obj}", PLACEHOLDER).split())
+        units, _ = split_units(text, [PLACEHOLDER])
+        out.append((units[0].text if len(units) == 1 else text, label))
+    _save(path, lambda f: f.write(json.dumps(out).encode("utf-8")))
+    return out
 
 
 def example_words(examples: list[tuple[str, str]]) -> dict[str, int]:

@@ -62,6 +62,8 @@ _CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", 
             "touching", "bumping", "hitting", "scraping", "grazing", "knocking", "crashing", "rubbing", "tapping"}
 _CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "crashed", "rubbed", "tapped",
                  "nudged", "rammed", "clipped", "brushed", "skimmed", "rattled", "smacked", "struck"}
+_DISPOSE = {"throw", "throwing", "thrown", "threw", "put", "putting", "give", "giving", "given", "gave", "tidy",
+            "tidied", "packed", "pack", "stored", "store", "took", "take", "taken", "fade", "fades", "wear", "worn"}
 _NEAR_MISS = {"almost", "nearly", "practically", "barely", "narrowly"}
 _LOCATIVE = {"near", "nearby"}   # "nervous near it": a place, when another word gives the direction
 
@@ -124,6 +126,8 @@ def _base(words: list[str], k: int) -> int:
         return 0
     if w in _FRAIL_VERBS and words[0] in ("do", "never", "please", "not"):
         return +1    # "don't scratch it": an order about contact, not what it is like
+    if w == "away" and any(v in _DISPOSE for v in words[max(0, k - 3):k]):
+        return 0     # "we throw them away anyway": what happens to it, not a distance
     if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
         return -1    # "out of your way"
     if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):

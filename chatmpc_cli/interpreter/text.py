@@ -80,7 +80,7 @@ def strip_negation(text: str) -> tuple[str, bool]:
 
 
 def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection[str]) -> str:
-    """The text with misspelt words put right ("kep awya" -> "keep away").
+    """The text with misspelt words put right ("kep awya" -> "keep away", "dont" -> "don't").
 
     A word that is neither ``known`` (real English words) nor in ``dictionary``
     (the words of the example sentences, with their counts) becomes the most
@@ -99,4 +99,11 @@ def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection
                 if abs(len(w) - len(low)) <= budget and _edit_distance(low, w, budget) <= budget]
         return max(best)[1] if best else word
 
+    text = re.sub(r"\b[A-Za-z]+\b", lambda m: _BARE_CONTRACTIONS.get(m.group().lower(), m.group()), text)
     return re.sub(r"[A-Za-z]+", fix, text)
+
+
+# contractions typed without their apostrophe ("dont avoid it")
+_BARE_CONTRACTIONS = {w.replace("'", ""): w for w in (
+    "don't", "doesn't", "didn't", "can't", "won't", "isn't", "aren't", "wasn't", "weren't", "shouldn't",
+    "wouldn't", "couldn't", "mustn't", "needn't", "haven't", "hasn't", "hadn't", "you're", "it'd", "you'd")}
