@@ -1,25 +1,28 @@
-"""Time of one chat turn: from a prompt (Enter) to the new pictures written.
+"""Where a person waits in ``chatmpc chat``: the start, the text of a turn, and its pictures.
 
-    python benchmarks/chat_turn.py [--env A] [--turns 8] [--model M] [--json PATH]
+    python benchmarks/chat_turn.py [--env A] [--turns 8] [--starts 3] [--tree PATH ...] [--json PATH]
 
-The sentence model is loaded and Trial 1 is run first (not timed).  Then each
-turn gives the session one prompt and runs the next trial, exactly as
-``chatmpc chat`` does, and splits the wall time into
+Each chat runs as a user runs it: a new process on a pseudo-terminal, driven
+by pexpect.  For every source tree given (default: this one; give an older
+checkout with ``--tree`` to compare, both measured in the same run):
 
-  interpret  the interpreter (sentence model, classifier, parameter update)
-             and the profile write that records the new theta,
-  episode    the closed-loop run from start to goal with the new theta,
-  pictures   the map (all trials so far overlaid) and the clearance plot,
-  total      the whole turn, including the final profile write.
+  start     from starting the command to the ``chatmpc>`` prompt, with Trial 1's
+            summary shown (``--starts`` new processes, the median reported);
+  text      from Enter on a prompt to the trial's summary and the next prompt,
+            once the sentence model is loaded (the first prompt waits for it
+            and is not counted);
+  pictures  from Enter to both pictures (map and clearance) rewritten on disk.
 
-The prompts alternate between keeping away and coming closer so that theta
-changes on every turn.  Reported: median, minimum and maximum of each part.
+The prompts alternate between keeping away and coming closer, so that θ
+changes on every turn.  Reported: median, minimum and maximum of each.
 """
 
 from __future__ import annotations
 
 import argparse
+import glob
 import json
+import os
 import statistics
 import sys
 import tempfile
@@ -27,8 +30,6 @@ import time
 from pathlib import Path
 
 _ROOT = Path(__file__).resolve().parents[1]
-if str(_ROOT) not in sys.path:
-    sys.path.insert(0, str(_ROOT))
 
 PROMPTS = [
     "Separate from the vase.",
@@ -40,83 +41,115 @@ PROMPTS = [
     "You do not need to care about the vase.",
     "It is too close to the toy.",
 ]
-PARTS = ("interpret", "episode", "pictures", "total")
+PROMPT = "chatmpc>"
+TRIAL = r"Trial \d+"
 
 
-def measure(env_name: str, turns: int, model: str | None, out: Path, parallel: bool = True) -> dict:
-    from chatmpc_cli.environment import load_environment
-    from chatmpc_cli.session import Session
+def spawn(tree: Path, out: Path, env_name: str):
+    import pexpect
 
-    env = load_environment(env_name)
-    session = Session(env, out=out, profile=out / "profile.json", model=model, parallel_pictures=parallel)
+    env = {**os.environ, "PYTHONPATH": str(tree), "MPLBACKEND": "Agg", "PROMPT_TOOLKIT_NO_CPR": "1",
+           "TERM": "xterm", "COLUMNS": "120"}
+    return pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", env_name, "--out", str(out)],
+                         cwd=str(out.parent), env=env, encoding="utf-8", timeout=300, dimensions=(50, 120))
+
+
+def time_start(tree: Path, tmp: Path, env_name: str, i: int) -> float:
+    out = tmp / f"start-{tree.name}-{i}"
+    out.mkdir()
     t0 = time.perf_counter()
-    session.load_model()
-    load_seconds = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    session.run_trial()
-    first_trial = time.perf_counter() - t0
+    child = spawn(tree, out, env_name)
+    child.expect("Trial 1 in")
+    child.expect_exact(PROMPT)
+    elapsed = time.perf_counter() - t0
+    child.sendline("/quit")
+    child.expect(["profile saved", "quit"])
+    child.expect(__import__("pexpect").EOF)
+    child.close()
+    return elapsed
 
+
+def _pictures(out: Path, env_name: str) -> list[Path]:
+    found = sorted(glob.glob(str(out / "**" / f"*map-{env_name}.png"), recursive=True))
+    found += sorted(glob.glob(str(out / "**" / f"*clearance-{env_name}.png"), recursive=True))
+    return [Path(p) for p in found]
+
+
+def _stamp(paths: list[Path]) -> list[int]:
+    out = []
+    for p in paths:
+        try:
+            out.append(p.stat().st_mtime_ns)
+        except OSError:
+            out.append(0)
+    return out
+
+
+def time_turns(tree: Path, tmp: Path, env_name: str, turns: int) -> list[dict]:
+    out = tmp / f"turns-{tree.name}"
+    out.mkdir()
+    child = spawn(tree, out, env_name)
+    child.expect("Trial 1 in")
+    child.expect_exact(PROMPT)
+    child.sendline(PROMPTS[-1])                  # waits for the model; not counted
+    child.expect(TRIAL)
+    child.expect_exact(PROMPT)
+    time.sleep(2.0)                              # its pictures finish
+    paths = _pictures(out, env_name)
     rows = []
     for k in range(turns):
-        prompt = PROMPTS[k % len(PROMPTS)]
+        before = _stamp(paths)
         t0 = time.perf_counter()
-        change = session.prompt(prompt)
-        t1 = time.perf_counter()
-        trial = session.run_trial()
-        t2 = time.perf_counter()
-        rows.append({
-            "prompt": prompt,
-            "trial": trial.number,
-            "changed": change.changed,
-            "gamma": dict(trial.gamma),
-            "interpret": t1 - t0,
-            "episode": trial.seconds["episode"],
-            "pictures": trial.seconds["pictures"],
-            "total": t2 - t0,
-        })
-    session.close()
-    summary = {
-        part: {
-            "median": statistics.median(r[part] for r in rows),
-            "min": min(r[part] for r in rows),
-            "max": max(r[part] for r in rows),
-        }
-        for part in PARTS
-    }
-    return {
-        "environment": env.name,
-        "turns": turns,
-        "parallel_pictures": parallel,
-        "model_load_seconds": load_seconds,
-        "first_trial_seconds": first_trial,
-        "summary": summary,
-        "rows": rows,
-    }
+        child.sendline(PROMPTS[k % len(PROMPTS)])
+        child.expect(TRIAL)
+        child.expect_exact(PROMPT)
+        text = time.perf_counter() - t0
+        deadline = t0 + 60
+        while any(a == b for a, b in zip(_stamp(paths), before)) and time.perf_counter() < deadline:
+            time.sleep(0.005)
+        rows.append({"prompt": PROMPTS[k % len(PROMPTS)], "text": text, "pictures": time.perf_counter() - t0})
+        time.sleep(0.3)                          # a person reads before typing again
+    child.sendline("/quit")
+    child.expect(__import__("pexpect").EOF, timeout=120)
+    child.close()
+    return rows
+
+
+def stats(values: list[float]) -> dict:
+    return {"median": statistics.median(values), "min": min(values), "max": max(values), "samples": values}
+
+
+def measure(tree: Path, env_name: str, turns: int, starts: int) -> dict:
+    with tempfile.TemporaryDirectory(prefix="chatmpc-turn-") as tmp:
+        tmp = Path(tmp)
+        start = [time_start(tree, tmp, env_name, i) for i in range(starts)]
+        rows = time_turns(tree, tmp, env_name, turns)
+    return {"tree": str(tree), "environment": env_name, "turns": turns, "start": stats(start),
+            "text": stats([r["text"] for r in rows]), "pictures": stats([r["pictures"] for r in rows]), "rows": rows}
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--env", default="A", help="environment: A, B or a YAML path (default A)")
-    parser.add_argument("--turns", type=int, default=8, help="number of prompts to time (default 8)")
-    parser.add_argument("--model", default=None, help="sentence model folder or cached name")
-    parser.add_argument("--serial", action="store_true",
-                        help="draw both pictures in this process, one after the other (as without a spare core)")
+    parser.add_argument("--turns", type=int, default=8, help="prompts timed per tree (default 8)")
+    parser.add_argument("--starts", type=int, default=3, help="chat starts timed per tree (default 3)")
+    parser.add_argument("--tree", type=Path, action="append", default=None,
+                        help="source tree whose chat to time (repeatable; default: this one)")
     parser.add_argument("--json", type=Path, default=None, help="also write the results here")
     args = parser.parse_args(argv)
-    if args.turns < 1:
-        parser.error("--turns must be at least 1")
-    with tempfile.TemporaryDirectory(prefix="chatmpc-turn-") as tmp:
-        result = measure(args.env, args.turns, args.model, Path(tmp), parallel=not args.serial)
-    s = result["summary"]
-    how = "map and clearance drawn in parallel" if result["parallel_pictures"] else "pictures drawn one after the other"
-    print(f"chat turn in environment {result['environment']}, {result['turns']} prompts, {how} "
-          f"(model loaded in {result['model_load_seconds']:.1f} s, not counted)")
-    print(f"{'part':10s} {'median':>9s} {'min':>9s} {'max':>9s}")
-    for part in PARTS:
-        print(f"{part:10s} {1e3 * s[part]['median']:7.0f}ms {1e3 * s[part]['min']:7.0f}ms {1e3 * s[part]['max']:7.0f}ms")
+    if args.turns < 1 or args.starts < 1:
+        parser.error("--turns and --starts must be at least 1")
+    trees = [t.resolve() for t in (args.tree or [_ROOT])]
+    results = [measure(tree, args.env, args.turns, args.starts) for tree in trees]
+    print(f"chat in environment {args.env}: {args.starts} starts, {args.turns} timed prompts per tree "
+          f"(seconds; median [min-max])")
+    print(f"{'tree':40s} {'start':>20s} {'text':>20s} {'pictures':>20s}")
+    for r in results:
+        cells = [f"{r[k]['median']:.3f} [{r[k]['min']:.2f}-{r[k]['max']:.2f}]" for k in ("start", "text", "pictures")]
+        print(f"{r['tree'][-40:]:40s} " + " ".join(f"{c:>20s}" for c in cells))
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(result, indent=1) + "\n", encoding="utf-8")
+        args.json.write_text(json.dumps({"results": results}, indent=1) + "\n", encoding="utf-8")
         print(f"results: {args.json}")
     return 0
 

@@ -1,23 +1,29 @@
 """``chatmpc chat``: the personalization loop at the terminal.
 
-Reads one line at a time (with line editing and history when standard input
-is a terminal, plain lines otherwise), hands sentences to the session and
-slash commands to their handlers, and prints what happened with rich.
+Reads one line at a time (``chat_input.py``), hands sentences to the session
+and slash commands to their handlers, and prints each turn at a glance
+(``chat_text.py``): the marker, θ before → after, the trial and how its route
+changed, a small map in the terminal (``preview.py``).  The pictures are drawn
+off the interactive path by the session's picture worker; their paths are
+shown once.
 """
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Callable
 
 from rich.console import Console
 from rich.markup import escape
 
+from . import chat_text
+from .chat_input import CTRL_C, PROMPT, ModelLoader
 from .environment import ConfigError
 from .session import Change, Session, SessionError
+from .terminal import shown
+from .theta import BOUNDS_TEXT
 
-HELP = """\
+HELP = f"""\
 Type a sentence about how the robot should treat an obstacle type, for example
   Separate from the vase.      You don't have to be so careful about the toy.
 Each sentence updates θ (one barrier rate γ per obstacle type; smaller is more
@@ -26,149 +32,128 @@ careful) and, when θ changed, the robot drives again and the pictures are redra
 Commands:
   /help             this text
   /gamma            show θ
-  /set TYPE=VALUE   set one γ directly, VALUE in [0.01, 1]  (e.g. /set glass table=0.3)
-  /undo             back to θ before the last change
+  /history          the trials so far, with their prompts
+  /set TYPE=VALUE   set one γ directly, VALUE in {BOUNDS_TEXT}  (e.g. /set glass table=0.3)
+  /undo             back to θ before the last prompt or /set (the robot drives again)
   /reset            θ back to its start values (gamma0)
   /env NAME|PATH    switch environment, keeping θ (e.g. /env B)
   /save             write the profile now (it is also saved after every change)
-  /quit             leave (so do Ctrl-D and Ctrl-C); the profile is kept"""
-
-PROMPT = "chatmpc> "
-
-
-def _arrow(before: float | None, after: float) -> str:
-    if before is None:
-        return f"{after:.4g} (new)"
-    if abs(before - after) <= 1e-12 * max(1.0, abs(after)):
-        return f"{after:.4g}"
-    return f"{before:.4g} → [bold]{after:.4g}[/]"
-
-
-def format_marker(marker) -> str:
-    sign = {-1: "−1", 0: "0", 1: "+1"}
-    return "  ".join(f"{escape(t)} {sign.get(int(s), s)}" for t, s in marker.items())
-
-
-def format_theta(change: Change, types) -> str:
-    return "  ".join(f"{escape(t)} {_arrow(change.gamma_before.get(t), change.gamma_after[t])}" for t in types)
-
-
-def line_reader(history_file: Path | None, stdin=None) -> Iterator[str | None]:
-    """Lines typed by the user (None for a line that is not UTF-8); ends at end of
-    input.  Ctrl-C raises KeyboardInterrupt."""
-    stdin = stdin or sys.stdin
-    if stdin.isatty() and sys.stdout.isatty():
-        try:
-            from prompt_toolkit import PromptSession
-            from prompt_toolkit.history import FileHistory, InMemoryHistory
-        except ImportError:  # pragma: no cover - prompt_toolkit is a dependency
-            pass
-        else:
-            history = InMemoryHistory()
-            if history_file is not None:
-                try:
-                    history_file.parent.mkdir(parents=True, exist_ok=True)
-                    history_file.touch()
-                    history = FileHistory(str(history_file))
-                except OSError:
-                    pass
-            prompt_session = PromptSession(history=history)
-            while True:
-                try:
-                    yield prompt_session.prompt(PROMPT)
-                except EOFError:
-                    return
-    raw = getattr(stdin, "buffer", None)
-    while True:
-        if raw is None:
-            line = stdin.readline()
-            if not line:
-                return
-        else:
-            data = raw.readline()
-            if not data:
-                return
-            try:
-                line = data.decode("utf-8")
-            except UnicodeDecodeError:
-                yield None
-                continue
-        yield line.rstrip("\r\n")
+  /quit             leave (so do Ctrl-D and Ctrl-C twice); the profile is kept
+Ctrl-C clears the line being typed."""
 
 
 class Chat:
     """Slash commands and sentences for one session, printed to ``console``."""
 
-    def __init__(
-        self,
-        session: Session,
-        console: Console,
-        echo: bool = False,
-        table: Callable | None = None,
-    ):
+    def __init__(self, session: Session, console: Console, echo: bool = False,
+                 preview: bool = False, loader: ModelLoader | None = None):
         self.session = session
         self.console = console
         self.echo = echo
-        self.table = table
+        self.preview = preview
+        self.loader = loader or ModelLoader(session)
+        self.since = len(session.history)          # history entries of this session start here
+        self._shown_pictures: set[str] = set()
+        self._problems = 0
+        self._last_ctrl_c = False
 
     # ------------------------------------------------------------------ output
 
     def say(self, text: str, style: str | None = None) -> None:
-        self.console.print(text, style=style, soft_wrap=True)
+        self.console.print(text, style=style, soft_wrap=True, highlight=False)
 
     def problem(self, text: str) -> None:
-        self.console.print(f"[bold red]![/] {escape(text)}", soft_wrap=True)
+        self.console.print(f"[bold red]![/] {shown(text, 400)}", soft_wrap=True, highlight=False)
 
-    def show_trial(self, trial) -> None:
+    def show_trial(self, trial, previous=None) -> None:
+        """The trial in a line or two, its outcome, where the pictures are (once), the preview."""
         env = self.session.env
-        title = f"Trial {trial.number} in {env.name}"
-        if trial.prompt:
-            title += f": “{trial.prompt}”"
-        elif trial.note and trial.number > 1:
-            title += f" ({trial.note})"
-        if self.table is not None:
-            self.console.print(self.table(env, trial.episode, title=escape(title)))
-        for kind, path in trial.pictures.items():
-            self.say(f"  {kind:9s} {escape(path)}")
+        if previous is None:
+            self.say(chat_text.trial_heading(env, trial))
+        self.say("  " + chat_text.trial_line(env, trial, previous))
+        for line in self.outcome_lines(trial):
+            self.say(f"  {line}")
+        self.show_pictures(trial)
+        if self.preview:
+            self.show_preview()
+
+    def outcome_lines(self, trial) -> list[str]:
+        """Lines about what the trial achieved for the user, printed right after it (none yet)."""
+        return []
+
+    def show_pictures(self, trial) -> None:
+        from .cli.common import relative
+
+        paths = [Path(p) for p in trial.pictures.values() if p not in self._shown_pictures]
+        if paths:
+            self._shown_pictures.update(trial.pictures.values())
+            folder = relative(paths[0].parent)
+            names = ", ".join(shown(p.name) for p in paths)
+            self.say(f"  [dim]pictures in {folder}/: {names} (redrawn after each trial)[/]")
+        worker = self.session.picture_worker
+        problems = worker.problems if worker is not None else []
+        for text in problems[self._problems:]:
+            self.problem(f"picture not drawn: {text}")
+        self._problems = len(problems)
+
+    def show_preview(self) -> None:
+        from . import preview
+        from .pictures import trial_drawings
+
+        text = preview.render(self.session.env, trial_drawings(self.session.current_trials[-preview.SHOWN_TRIALS:]),
+                              width=self.console.width)
+        self.console.file.write(text + "\n")
+        self.console.file.flush()
 
     def show_theta(self) -> None:
         s = self.session
-        here = "  ".join(f"{escape(t)}={g:.4g}" for t, g in s.gamma.items())
-        self.say(f"θ in {escape(s.env.name)}: {here}")
+        here = "  ".join(f"{shown(t, 40)}={g:.4g}" for t, g in s.gamma.items())
+        self.say(f"θ in {shown(s.env.name, 60)}: {here}")
         others = {t: g for t, g in s.theta.items() if t not in s.env.types}
         if others:
-            self.say("  other types: " + "  ".join(f"{escape(t)}={g:.4g}" for t, g in others.items()))
+            self.say("  other types: " + "  ".join(f"{shown(t, 40)}={g:.4g}" for t, g in others.items()))
         if s.profile_path is not None:
             trials = sum(1 for h in s.history if h.trial is not None)
-            self.say(f"  profile: {escape(str(s.profile_path))} ({trials} trials)")
+            self.say(f"  profile: {shown(str(s.profile_path))} ({trials} trials)")
 
     # ---------------------------------------------------------------- actions
 
     def trial(self) -> None:
-        self.show_trial(self.session.run_trial())
+        trials = self.session.current_trials
+        previous = trials[-1] if trials else None
+        self.show_trial(self.session.run_trial(), previous)
 
     def after_change(self, change: Change, always: bool = False) -> None:
         types = self.session.env.types
-        self.say(f"  θ: {format_theta(change, types)}")
+        self.say(f"  θ {chat_text.format_theta(change.gamma_before, change.gamma_after, types)}")
         for note in change.notes:
-            self.say(f"  {escape(note)}")
+            self.say(f"  {shown(note, 400)}")
         here_changed = any(change.gamma_before.get(t) != change.gamma_after[t] for t in types)
         if here_changed or always:
             self.trial()
         else:
             self.say("  θ unchanged here: no new trial", style="dim")
 
+    def model_ready(self) -> bool:
+        """Wait for the sentence model, with a spinner; False (and a message) if it cannot load."""
+        if not self.loader.ready:
+            with self.console.status("loading the sentence model ...", spinner="dots"):
+                self.loader.wait()
+        if self.loader.error is not None:
+            raise self.loader.error
+        return True
+
     def sentence(self, text: str) -> None:
         from .interpreter import PromptError
 
+        self.model_ready()
         try:
             change = self.session.prompt(text)
         except PromptError as exc:
             self.problem(f"{exc}; type a sentence, or /help")
             return
-        self.say(f"  marker: {format_marker(change.marker)}")
-        if change.note:
-            self.say(f"  {escape(change.note)}", style="dim")
+        note = f"   [dim]{shown(change.note, 300)}[/]" if change.note else ""
+        self.say(f"  marker {chat_text.format_marker(change.marker)}{note}")
         self.after_change(change)
 
     def command(self, line: str) -> bool:
@@ -182,6 +167,9 @@ class Chat:
             self.say(escape(HELP))
         elif name in ("gamma", "theta"):
             self.show_theta()
+        elif name == "history":
+            for text in chat_text.history_lines(s, self.since):
+                self.say(text)
         elif name == "set":
             self.set(arg)
         elif name == "undo":
@@ -190,7 +178,7 @@ class Chat:
             except SessionError as exc:
                 self.problem(str(exc))
                 return True
-            self.say(f"  {escape(change.note)}")
+            self.say(f"  {chat_text.undo_text(s.history, change)}")
             self.after_change(change)
         elif name == "reset":
             self.after_change(s.reset())
@@ -198,7 +186,7 @@ class Chat:
             self.switch(arg)
         elif name == "save":
             path = s.save()
-            self.say(f"profile saved: {escape(str(path))}" if path else "no profile to save")
+            self.say(f"profile saved: {shown(str(path))}" if path else "no profile to save")
         else:
             self.problem(f"unknown command /{name}; type /help for the commands")
         return True
@@ -236,39 +224,53 @@ class Chat:
         except ConfigError as exc:
             self.problem(f"{exc}; staying in environment {s.env.name}")
             return
-        self.say(f"now in environment [bold]{escape(s.env.name)}[/]  ({escape(s.env.source)})")
+        self.say(f"now in environment [bold]{shown(s.env.name, 60)}[/]  ({shown(s.env.source)})")
         for note in change.notes:
-            self.say(f"  {escape(note)}")
+            self.say(f"  {shown(note, 400)}")
         trials = s.current_trials
         if trials and trials[-1].gamma == s.gamma:
             self.say(f"  θ unchanged since Trial {trials[-1].number} here: no new trial", style="dim")
             return
-        self.say(f"  θ: {format_theta(change, s.env.types)}")
+        self.say(f"  θ {chat_text.format_theta(change.gamma_before, change.gamma_after, s.env.types)}")
         self.trial()
 
     # ------------------------------------------------------------------- loop
 
-    def handle(self, line: str | None) -> bool:
+    def handle(self, line) -> bool:
+        """One line typed; False means leave."""
+        if line is CTRL_C:
+            if self._last_ctrl_c:
+                return False
+            self._last_ctrl_c = True
+            self.say("[dim](line cleared; Ctrl-C again or Ctrl-D to leave)[/]")
+            return True
+        self._last_ctrl_c = False
         if line is None:
             self.problem("that line is not UTF-8 text; type it again")
             return True
-        if self.echo:
-            self.say(f"[dim]{PROMPT}[/]{escape(line)}")
         text = line.strip()
         if not text:
-            self.problem("empty prompt: type a sentence about an obstacle, or /help")
-            return True
+            return True                                  # an empty line does nothing
+        if self.echo:
+            self.say(f"[dim]{PROMPT}[/]{shown(line, None)}")
         if text.startswith("/"):
             return self.command(text)
         self.sentence(text)
         return True
 
-    def run(self, lines) -> str:
-        """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended."""
-        try:
-            for line in lines:
-                if not self.handle(line):
-                    return "quit"
-        except KeyboardInterrupt:
-            return "interrupted"
-        return "end of input"
+    def run(self, lines, on_interrupt: Callable[[], bool] | None = None) -> str:
+        """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended.
+
+        A Ctrl-C during a turn (a trial, the wait for the model) ends that turn; the chat
+        goes on when ``on_interrupt()`` says so (on a terminal), else it leaves."""
+        while True:
+            try:
+                for line in lines:
+                    if not self.handle(line):
+                        return "interrupted" if line is CTRL_C else "quit"
+                return "end of input"
+            except KeyboardInterrupt:
+                if on_interrupt is None or not on_interrupt():
+                    return "interrupted"
+                self._last_ctrl_c = True
+                self.say("\n[dim](stopped; Ctrl-C again or Ctrl-D to leave)[/]")

@@ -91,11 +91,12 @@ def shipped_environments() -> dict[str, Path]:
 
 
 def resolve_environment(name_or_path: str | Path) -> Path:
-    """Map ``A`` to the shipped ``environments/A.yaml``; anything else is a path."""
+    """Map ``A`` (or ``a``) to the shipped ``environments/A.yaml``; anything else is a path."""
     text = str(name_or_path)
     shipped = shipped_environments()
-    if text in shipped and not Path(text).exists():
-        return shipped[text]
+    by_name = {n.casefold(): p for n, p in shipped.items()}
+    if text.casefold() in by_name and not Path(text).exists():     # a, A, b, B
+        return by_name[text.casefold()]
     path = Path(text).expanduser()
     if not path.exists():
         names = ", ".join(shipped) or "none"
@@ -157,15 +158,15 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
     types = tuple(dict.fromkeys(o.type for o in obstacles))
     gamma0, update_constant = _personalization(v, data.get("personalization"), types)
 
-    for j, obstacle in enumerate(obstacles):
-        clearance = math.dist(start[:2], obstacle.position) - obstacle.margin
-        if clearance <= 0:
-            v.fail(
-                "start",
-                f"position ({start[0]:g}, {start[1]:g}) lies inside the margin of obstacles[{j}] "
-                f"({obstacle.type} at ({obstacle.position[0]:g}, {obstacle.position[1]:g}), "
-                f"margin {obstacle.margin:g})",
-            )
+    for where, point in (("start", start[:2]), ("goal", goal)):
+        for j, obstacle in enumerate(obstacles):
+            if math.dist(point, obstacle.position) - obstacle.margin <= 0:
+                v.fail(
+                    where,
+                    f"position ({point[0]:g}, {point[1]:g}) lies inside the margin of obstacles[{j}] "
+                    f"({obstacle.type} at ({obstacle.position[0]:g}, {obstacle.position[1]:g}), "
+                    f"margin {obstacle.margin:g})",
+                )
     return Environment(
         name=str(name).strip(),
         start=tuple(start),

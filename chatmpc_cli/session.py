@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
 from .history import HistoryEntry, now
-from .pictures import PictureWorker, _usable_cpus, draw_trials, picture_paths
+from .pictures import PictureWorker, draw_trials, picture_paths
 from .profile import Profile, ProfileError, backup_profile, read_profile, write_profile
 from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 from .trial import Trial
@@ -88,6 +88,7 @@ class Session:
         loader: Callable[[str], Environment] = load_environment,
         draw: bool = True,
         parallel_pictures: bool = False,
+        picture_tag: str = "",
     ):
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
@@ -95,6 +96,7 @@ class Session:
         self.runner = runner
         self.loader = loader
         self.draw = draw
+        self.picture_tag = picture_tag      # file-name prefix of the pictures (replay-paper-, ...)
         self._worker: PictureWorker | None = None
         self.env = env
         self.environments: dict[str, Environment] = {}
@@ -118,7 +120,7 @@ class Session:
         added = self._adopt_types(env)
         if added:
             self.notes.append(added)
-        if parallel_pictures and _usable_cpus() >= 2:
+        if parallel_pictures:
             self._worker = PictureWorker()
 
     # ---------------------------------------------------------------- opening
@@ -319,7 +321,7 @@ class Session:
     def picture_paths(self, env: Environment | None = None) -> dict[str, Path]:
         if self.out is None:
             raise SessionError("no output folder for pictures")
-        return picture_paths(self.out, env or self.env)
+        return picture_paths(self.out, env or self.env, self.picture_tag)
 
     def draw_pictures(self, key: str | None = None) -> dict[str, str]:
         """The map with every trial of the environment overlaid, and the clearance plot."""
@@ -327,11 +329,16 @@ class Session:
         env = self.environments[key]
         return draw_trials(env, self.trials[key], self.picture_paths(env), self._worker)
 
-    def close(self) -> None:
-        """Stop the picture process (if any); the session stays usable."""
-        if self._worker is not None:
-            self._worker.close()
-            self._worker = None
+    @property
+    def picture_worker(self) -> PictureWorker | None:
+        """The process drawing the pictures off the interactive path, if any."""
+        return self._worker
+
+    def close(self, timeout: float = 120.0) -> bool:
+        """Write the newest pictures and stop the picture process (if any); the session
+        stays usable.  False when some picture was not written within ``timeout``."""
+        worker, self._worker = self._worker, None
+        return worker.close(timeout) if worker is not None else True
 
     # ---------------------------------------------------------------- profile
 

@@ -26,12 +26,6 @@ class Trial:
     note: str = ""
     seconds: dict[str, float] = field(default_factory=dict)   # episode, pictures
 
-    @property
-    def label(self) -> str:
-        from .render import trial_label
-
-        return trial_label(self.number, self.episode, self.prompt)
-
     def summary(self, env: Environment) -> dict:
         """What the profile keeps of a trial (the episode itself is not stored)."""
         e = self.episode

@@ -1,12 +1,14 @@
 """`chatmpc chat` end to end with the real sentence model: through piped standard
-input and through a pseudo-terminal (line editing with prompt_toolkit)."""
+input and through a pseudo-terminal (line editing with prompt_toolkit, Ctrl-C, the preview)."""
 
 from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -16,14 +18,35 @@ pexpect = pytest.importorskip("pexpect")
 
 PAPER = ["Separate from the vase.", "You don't have to be so careful about the toy."]
 PNG = b"\x89PNG\r\n\x1a\n"
+BRAILLE = re.compile("[\u2801-\u28ff]")
+
+
+ESC = r"(?:\x1b\[[0-9;?]*[A-Za-z])*"
+
+
+def loose(text: str) -> str:
+    """A pattern for ``text`` as a terminal shows it: styles (escape sequences) anywhere between characters."""
+    return ESC.join(re.escape(c) for c in text)
 
 
 def load(path):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
+def trials_drawn(path) -> str:
+    """Which trials a picture shows (the PNG says so in its description)."""
+    from PIL import Image
+
+    with Image.open(path) as image:
+        return image.info.get("Description", "")
+
+
+def session_folders(out):
+    return sorted(p for p in out.iterdir() if p.is_dir() and p.name.startswith("chat-"))
+
+
 def check_paper_session(out):
-    """The profile after: the two paper prompts, /undo, /env B, /quit."""
+    """The profile after: the two paper prompts, /undo, /env B, /quit; and the pictures of every trial."""
     data = load(out / "profile.json")
     assert data["format"] == 1
     assert data["theta"] == {"vase": 0.2, "toy": 0.4}            # the toy prompt was undone
@@ -43,12 +66,16 @@ def check_paper_session(out):
     t2, t3 = (e["trial"]["min_clearance_by_type"]["toy"] for e in (vase, toy))
     assert v2 > v1 and t3 < t2
     assert [e["trial"]["trial"] for e in (start, vase, toy, undo)] == [1, 2, 3, 4]
+    (folder,) = session_folders(out)                           # this session's pictures, apart
     for e in h[:5]:
         assert e["trial"]["reached_goal"] is True
         for path in e["trial"]["pictures"].values():
-            assert (out / os.path.basename(path)).read_bytes()[:8] == PNG
-    for name in ("map-A.png", "clearance-A.png", "map-B.png", "clearance-B.png"):
-        assert (out / name).read_bytes()[:8] == PNG
+            assert os.path.dirname(path) == str(folder)
+    # written at exit, each showing every trial of its environment
+    for name, trials in (("map-A.png", "1,2,3,4"), ("clearance-A.png", "1,2,3,4"), ("map-B.png", "1"),
+                         ("clearance-B.png", "1")):
+        assert (folder / name).read_bytes()[:8] == PNG
+        assert trials_drawn(folder / name) == f"trials: {trials}", name
     return data
 
 
@@ -56,7 +83,7 @@ def check_paper_session(out):
 def test_chat_through_piped_input(tmp_path):
     out = tmp_path / "out"
     lines = [
-        PAPER[0], PAPER[1], "/gamma", "/undo",
+        PAPER[0], "", PAPER[1], "/gamma", "/history", "/undo", "/history",
         # bad input: each gets a message and the session goes on
         "/frobnicate", "/set glass table=0.3", "/set vase=1.5", "/set vase=0", "/set vase", "",
         "   ", "/env no-such-place", "/env",
@@ -68,29 +95,38 @@ def test_chat_through_piped_input(tmp_path):
                             cwd=tmp_path, input=stdin, capture_output=True, timeout=300)
     text, err = result.stdout.decode(), result.stderr.decode()
     assert result.returncode == 0, err
-    assert "Trial 1 in A" in text and "Trial 2 in A" in text and "Trial 3 in A" in text
-    assert "marker: vase −1  toy 0" in text and "marker: vase 0  toy +1" in text
+    assert "Trial 1 in A (no prompt)" in text
+    assert "Trial 2  goal in 23 steps" in text and "Trial 3  goal in 23 steps" in text
+    assert "marker vase −1  toy 0" in text and "marker vase 0  toy +1" in text
+    assert "θ vase 0.4 → 0.2  toy 0.4" in text and "θ vase 0.2  toy 0.4 → 0.8" in text
+    assert "min clearance vase 0.915 → 1.265, toy 0.915 → 0.567 m" in text     # what changed in the route
     assert "θ in A: vase=0.2  toy=0.8" in text                       # /gamma before /undo
+    # /history and /undo speak in trials and prompts
+    assert "Trial 2   “Separate from the vase.”" in text
+    assert "undid “You don't have to be so careful about the toy.” (the prompt before Trial 3)" in text
+    assert "“You don't have to be so careful about the toy.”  (undone)" in text
+    assert "entry" not in text
+    # the pictures' folder is named once, relative to where the chat runs; no preview in a pipe
+    assert text.count("pictures in out/chat-") == 2 and "(now)" not in text and not BRAILLE.search(text)
     assert "unknown command /frobnicate" in text
     assert "no obstacle of type 'glass table'" in text
-    assert "gamma for vase must lie in [0.01, 1] (above 1 the barrier no longer keeps h >= 0); got 1.5" in text and "got 0" in text
+    assert "gamma for vase must lie in [0.01, 1] (above 1 the barrier no longer keeps h >= 0); got 1.5" in text
     assert "usage: /set TYPE=VALUE" in text
-    assert text.count("empty prompt") == 2
+    assert "empty" not in text and text.count("\n! ") == text.count("! ")       # empty lines do nothing
     assert "no-such-place: no such environment file" in text and "staying in environment A" in text
     assert "usage: /env NAME" in text
     assert "not UTF-8" in text
-    assert "Trial 1 in B" in text and "/undo" in text[text.find("Commands:"):]
+    assert "Trial 1 in B" in text and "/history" in text[text.find("Commands:"):]
     assert "profile saved" in text and "Traceback" not in err + text
     assert "Never read" not in text.split("/quit")[-1]
     data = check_paper_session(out)
     assert len(data["history"]) == 5                     # bad lines changed nothing
 
 
-def spawn(*args, cwd):
-    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "COLUMNS": "120", "TERM": "xterm"}
-    child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", *map(str, args)], cwd=str(cwd), env=env,
-                          encoding="utf-8", timeout=180, dimensions=(50, 120))
-    return child
+def spawn(*args, cwd, columns=120):
+    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "COLUMNS": str(columns), "TERM": "xterm"}
+    return pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", *map(str, args)], cwd=str(cwd), env=env,
+                         encoding="utf-8", timeout=180, dimensions=(50, columns))
 
 
 @pytest.mark.slow
@@ -98,11 +134,12 @@ def test_chat_through_a_terminal_then_resume_and_leave_with_ctrl_c(tmp_path):
     out = tmp_path / "out"
     child = spawn("chat", "--env", "A", "--out", out, cwd=tmp_path)
     child.expect("Trial 1 in A")
+    child.expect(loose("Trial 1 (now)"))                       # the preview of Trial 1
     child.expect("chatmpc>")
-    for line, expected in [(PAPER[0], "Trial 2 in A"), (PAPER[1], "Trial 3 in A"), ("/undo", "Trial 4 in A"),
-                           ("/env B", "Trial 1 in B")]:
+    for line, expected in [(PAPER[0], "Trial 2  goal"), (PAPER[1], "Trial 3  goal"), ("/undo", "Trial 4  goal"),
+                           ("/env B", "Trial 1  goal")]:
         child.sendline(line)
-        child.expect(expected)
+        child.expect(loose(expected))
         child.expect("chatmpc>")
     child.sendline("/quit")
     child.expect("profile saved")
@@ -113,17 +150,31 @@ def test_chat_through_a_terminal_then_resume_and_leave_with_ctrl_c(tmp_path):
     history = (out / "chat-history.txt").read_text()
     assert PAPER[0] in history and "/env B" in history            # typed lines are remembered
 
-    # a second session resumes the profile's theta; Ctrl-C leaves cleanly and keeps it
+    # a second session resumes the profile's theta, in a folder of its own
     child = spawn("chat", "--env", "B", "--out", out, cwd=tmp_path)
-    child.expect("resumed profile")
+    child.expect(loose("resumed profile"))
     child.expect("Trial 1 in B")
-    child.expect("vase=0.2  toy=0.4")
+    child.expect("chatmpc>")
+    child.sendline("/gamma")
+    child.expect(loose("vase=0.2  toy=0.4"))
+    child.expect("chatmpc>")
+    # Ctrl-C clears the line being typed: the half line is gone, the chat goes on
+    child.send("Keep away from the vase and")
+    time.sleep(0.3)
+    child.sendcontrol("c")
+    child.expect(loose("line cleared; Ctrl-C again or Ctrl-D to leave"))
     child.expect("chatmpc>")
     child.sendline("Keep away from the toy.")
-    child.expect("Trial 2 in B")
+    child.expect(loose("marker vase 0  toy −1"))
+    child.expect(loose("Trial 2  goal"))
+    child.expect(loose("Trial 2 (now)"))
+    child.expect("chatmpc>")
+    # Ctrl-C twice leaves, saving the profile
+    child.sendcontrol("c")
+    child.expect(loose("line cleared"))
     child.expect("chatmpc>")
     child.sendcontrol("c")
-    child.expect("profile saved")
+    child.expect(loose("interrupted: profile saved"))
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0
@@ -131,6 +182,25 @@ def test_chat_through_a_terminal_then_resume_and_leave_with_ctrl_c(tmp_path):
     assert data["theta"] == {"vase": 0.2, "toy": 0.2}
     assert len(data["history"]) == 7 and data["history"][5]["kind"] == "start"
     assert data["history"][6]["prompt"] == "Keep away from the toy."
+    first, second = session_folders(out)
+    assert trials_drawn(second / "map-B.png") == "trials: 1,2" and trials_drawn(first / "map-B.png") == "trials: 1"
+
+
+@pytest.mark.slow
+def test_no_preview_and_ctrl_d_leaves(tmp_path):
+    child = spawn("chat", "--env", "B", "--no-preview", "--out", tmp_path / "out", cwd=tmp_path, columns=80)
+    child.expect("Trial 1 in B")
+    child.expect("chatmpc>")
+    assert "(now)" not in child.before and not BRAILLE.search(child.before)
+    child.sendline("/set vase=0.2")
+    child.expect(loose("Trial 2  goal"))
+    child.expect("chatmpc>")
+    assert "(now)" not in child.before and not BRAILLE.search(child.before)
+    child.sendeof()
+    child.expect(loose("end of input: profile saved"))
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
 
 
 @pytest.mark.slow
@@ -146,6 +216,12 @@ def test_a_corrupt_profile_is_backed_up_and_a_fresh_one_started(tmp_path):
     assert "θ in A: vase=0.4  toy=0.4" in result.stdout
     assert "end of input: profile saved" in result.stdout
     assert load(profile)["history"][0]["kind"] == "start"
+
+
+def test_a_model_folder_that_is_no_model_is_refused_before_any_work(tmp_path):
+    result = chatmpc("chat", "--model", tmp_path, "--out", tmp_path / "o", cwd=tmp_path, input="")
+    assert result.returncode == 2 and "not a SentenceTransformer model folder" in result.stderr
+    assert not (tmp_path / "o").exists()
 
 
 @pytest.mark.parametrize(

@@ -37,9 +37,9 @@ def test_run_writes_picture_and_json_record(tmp_path):
     record = tmp_path / "a.json"
     result = chatmpc("run", "--env", "A", "--gamma", "vase=0.2", "--out", out, "--json", record, cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    picture = out / "run-A.png"
+    picture = out / "run-A-vase0.2-toy0.4.png"            # named by its gammas
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert str(picture) in result.stdout
+    assert "picture: pics/run-A-vase0.2-toy0.4.png" in result.stdout   # relative to where the user is
     data = json.loads(record.read_text())
     for key in ("environment", "gamma", "reached_goal", "steps", "states", "inputs",
                 "min_clearance", "barrier_violations", "step_solve_seconds"):
@@ -93,6 +93,8 @@ BAD_FILES = [
     ("zero horizon", GOOD + "controller: {horizon: 0}\n", "controller.horizon': must be at least 1"),
     ("fractional horizon", GOOD + "controller: {horizon: 2.5}\n", "controller.horizon': must be a whole number"),
     ("unknown controller key", GOOD + "controller: {gain: 2}\n", "controller.gain': unknown key"),
+    ("goal inside margin", GOOD.replace("goal: [0.0, 0.0]", "goal: [-1.1, -3.2]"),
+     "field 'goal': position (-1.1, -3.2) lies inside the margin of obstacles[0]"),
     ("start inside margin", GOOD.replace("start: [-5.0, -5.0, 0.0, 0.0]", "start: [-1.2, -3.1, 0.0, 0.0]"),
      "field 'start': position (-1.2, -3.1) lies inside the margin of obstacles[0]"),
     ("gamma0 above one", GOOD + "personalization: {gamma0: {vase: 1.5}}\n", "personalization.gamma0.vase': gamma must lie in [0.01, 1]"),
@@ -121,7 +123,8 @@ def test_bad_environment_file_gives_one_line_error(tmp_path, case, text, expecte
     "args,expected",
     [
         (["--env", "nowhere.yaml"], "nowhere.yaml: no such environment file"),
-        (["--env", "A", "--gamma", "cat=0.3"], "no obstacle of type 'cat' in environment A"),
+        (["--env", "A", "--gamma", "cat=0.3"], "no obstacle of type 'cat' here; types are vase, toy"),
+        (["--env", "A", "--gamma", "vase=0.2", "--gamma", "VASE=0.3"], "--gamma vase given twice (0.2 and 0.3)"),
         (["--env", "A", "--gamma", "toy=1.3"], "gamma for toy must lie in [0.01, 1]"),
         (["--env", "A", "--gamma", "toy=0"], "gamma for toy must lie in [0.01, 1]"),
         (["--env", "A", "--gamma", "toy=1.0000001"], "got 1.0000001"),
@@ -143,3 +146,64 @@ def test_error_goes_through_the_real_entry_point_without_traceback(tmp_path):
     assert "Traceback" not in result.stderr
     assert result.stderr.strip().count("\n") == 0
     assert "obstacles[0].margin" in result.stderr and str(path) in result.stderr
+
+
+def test_runs_with_other_gammas_keep_their_own_pictures_named_by_gamma(tmp_path):
+    from chatmpc_cli.drawing import legend_texts
+    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.episode import run_episode
+    from chatmpc_cli.pictures import draw_run, drawing_of
+
+    env = load_environment("A")
+    paths = set()
+    for gamma in ({"vase": 0.2, "toy": 0.4}, {"vase": 0.4, "toy": 0.4}, {"vase": 0.2, "toy": 0.8}):
+        episode = run_episode(env, gamma)
+        paths.add(draw_run(env, episode, tmp_path))
+        (text,) = legend_texts([drawing_of(0, "γ vase 0.2, toy 0.4", episode)])
+        assert "Trial" not in text                      # a one-shot run is not "Trial 1"
+    assert len(paths) == 3 and all(p.read_bytes()[:4] == b"\x89PNG" for p in paths)
+
+
+def test_version():
+    result = chatmpc("--version")
+    assert result.returncode == 0 and result.stdout.strip() == "chatmpc 0.1.0"
+
+
+def test_environment_names_and_types_in_any_case(tmp_path):
+    record = tmp_path / "r.json"
+    result = chatmpc("run", "--env", "a", "--gamma", "VASE=0.2", "--gamma", "Toy=0.8", "--out", tmp_path,
+                     "--json", record, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(record.read_text())
+    assert data["environment"] == "A" and data["gamma"] == {"vase": 0.2, "toy": 0.8}
+
+
+def test_a_run_that_misses_the_goal_says_so_in_red_and_fails_only_when_strict(tmp_path):
+    path = _bad(tmp_path, GOOD + "controller: {max_steps: 3}\n")
+    relaxed = chatmpc("run", "--env", path, "--out", tmp_path, cwd=tmp_path)
+    assert relaxed.returncode == 0, relaxed.stderr
+    assert "goal not reached" in relaxed.stderr and "--strict" in relaxed.stderr
+    result, output = invoke("run", "--env", path, "--out", tmp_path)
+    assert "\x1b[" not in output or "31m" in output     # red where the output is a terminal
+    strict = chatmpc("run", "--env", path, "--out", tmp_path, "--strict", cwd=tmp_path)
+    assert strict.returncode == 1 and "goal not reached" in strict.stderr and "Traceback" not in strict.stderr
+    reached = chatmpc("run", "--env", "A", "--out", tmp_path, "--strict", cwd=tmp_path)
+    assert reached.returncode == 0 and "goal not reached" not in reached.stderr
+
+
+@pytest.mark.parametrize("command", [[], ["run"], ["chat"], ["replay"], ["interpret"]])
+def test_help_shows_no_type_placeholders_and_one_spelling_of_theta(command):
+    result, output = invoke(*command, "--help")
+    assert result.exit_code == 0, output
+    for placeholder in ("<bool>", "<str>", "<path>", "<list[str]>", "{", "theta", "Theta"):
+        assert placeholder not in output, (placeholder, output)
+    if command and command[0] != "run":
+        assert "θ" in output
+
+
+def test_a_model_name_that_is_no_folder_is_refused_without_talk_of_a_hub(tmp_path):
+    result = chatmpc("interpret", "--model", "no-such-model", "Keep away from the vase.", cwd=tmp_path)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert "no-such-model: no such model folder" in result.stderr and "never downloaded" in result.stderr
+    for word in ("huggingface", "hub", "connect", "http"):
+        assert word not in result.stderr.lower()

@@ -49,15 +49,15 @@ def test_replay_of_the_paper_prompts_reproduces_the_paper_in_both_environments(t
             assert t["episode"]["reached_goal"] is True and t["episode"]["gamma"] == t["gamma"]
         for path in env["pictures"].values():
             assert open(path, "rb").read(8) == PNG
-    for name in ("map-A.png", "clearance-A.png", "map-B.png", "clearance-B.png"):
+    names = [f"replay-paper-{n}" for n in ("map-A.png", "clearance-A.png", "map-B.png", "clearance-B.png")]
+    for name in names:                    # named by the prompt file: no chat or other replay overwrites them
         assert (out / name).read_bytes()[:8] == PNG
     report = (out / "report.md").read_text()
     assert "## Environment A" in report and "## Environment B" in report
     assert "| 2 | Separate from the vase. | vase -1, toy 0 | vase=0.2, toy=0.4 |" in report
-    assert "![map A](map-A.png)" in report and "![clearance B](clearance-B.png)" in report
+    assert "![map A](replay-paper-map-A.png)" in report and "![clearance B](replay-paper-clearance-B.png)" in report
     assert "Trial 3/3" in result.stdout and str(out / "report.md") in result.stdout
-    assert sorted(p.name for p in out.iterdir()) == sorted(
-        ["map-A.png", "clearance-A.png", "map-B.png", "clearance-B.png", "report.md"])
+    assert sorted(p.name for p in out.iterdir()) == sorted(names + ["report.md"])
 
 
 def write(tmp_path, name, content: bytes):

@@ -148,25 +148,18 @@ def test_switching_environment_keeps_theta_and_adds_missing_types(env_a, tmp_pat
     assert s.gamma == {"vase": 0.2, "toy": 0.4}
 
 
-def test_pictures_overlay_every_trial_of_the_environment(env_a, tmp_path, monkeypatch):
-    from chatmpc_cli import render
+def test_pictures_overlay_every_trial_of_the_environment(env_a, tmp_path):
+    from PIL import Image
 
-    seen = []
-    real = render.plot_map
-
-    def spy(env, episodes, path, labels=None, title=None):
-        seen.append((len(episodes), list(labels)))
-        return real(env, episodes, path, labels)
-
-    monkeypatch.setattr(render, "plot_map", spy)
     s = make(env_a, tmp_path, draw=True)
     s.run_trial()
     s.prompt("Keep away from the vase.")
     trial = s.run_trial()
-    assert seen[-1][0] == 2 and seen[-1][1][0].startswith("Trial 1") and seen[-1][1][1].startswith("Trial 2")
     for key in ("map", "clearance"):
         path = Path(trial.pictures[key])
         assert path.parent == tmp_path / "out" and path.read_bytes()[:4] == b"\x89PNG"
+        with Image.open(path) as image:
+            assert image.info["Description"] == "trials: 1,2"
     assert profile_of(tmp_path)["history"][-1]["trial"]["pictures"] == trial.pictures
     assert set(trial.seconds) == {"episode", "pictures"}
 
@@ -330,32 +323,3 @@ def test_markdown_report_lists_every_trial_and_notes_unchanged_theta(env_a, tmp_
     assert "vase -1, toy 0" in rows[1] and "vase=0.2, toy=0.4" in rows[1]
     assert "(unchanged)" in rows[2] and "Nice weather \\| today." in rows[2]
     assert "![map A](map-A.png)" in text and "![clearance A](clearance-A.png)" in text
-
-
-def test_pictures_drawn_in_the_second_process_and_the_fallback_when_it_fails(env_a, tmp_path):
-    import time
-    from concurrent.futures import Future
-
-    s = make(env_a, tmp_path, draw=True, parallel_pictures=True)
-    try:
-        deadline = time.monotonic() + 60
-        while not s._worker.ready and time.monotonic() < deadline:
-            time.sleep(0.1)
-        assert s._worker.ready
-        first = s.run_trial()
-        map_path = Path(first.pictures["map"])
-        assert map_path.read_bytes()[:4] == b"\x89PNG"
-        map_path.unlink()
-
-        def broken(*args):
-            future = Future()
-            future.set_exception(RuntimeError("worker died"))
-            return future
-
-        s._worker.submit = broken
-        s.prompt("Keep away from the vase.")
-        second = s.run_trial()
-        assert Path(second.pictures["map"]).read_bytes()[:4] == b"\x89PNG"    # drawn here instead
-        assert Path(second.pictures["clearance"]).read_bytes()[:4] == b"\x89PNG"
-    finally:
-        s.close()

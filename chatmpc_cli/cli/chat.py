@@ -2,71 +2,130 @@
 
 from __future__ import annotations
 
+import os
 import sys
+from datetime import datetime
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, summary_table, \
-    trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, load_env, \
+    relative, trial_runner
+
+PICTURE_TIMEOUT = 60.0      # seconds the chat waits at exit for its last pictures
 
 
 def chat(
-    env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
+    env: str = typer.Option("A", "--env", "-e", metavar=ENV_METAVAR, help=ENV_HELP),
     profile: Optional[Path] = typer.Option(
-        None, "--profile", "-p", help="JSON profile with θ and its history (default: OUT/profile.json); resumed if it exists."
+        None, "--profile", "-p", metavar="FILE",
+        help="JSON profile with θ and its history (default: OUT/profile.json); resumed if it exists."
     ),
-    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures (and the default profile)."),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", metavar="DIR",
+                             help="Folder for the profile and, in a folder of this session, the pictures."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
+    preview: bool = typer.Option(True, "--preview/--no-preview",
+                                 help="Draw a small map of the trials in the terminal after each turn "
+                                      "(only when the output is a terminal)."),
 ) -> None:
     """Personalize the controller by chatting: each sentence updates θ and the robot drives again.
 
     Trial 1 runs with the current θ; then type sentences or /help for the commands.
+    The pictures of a session go to OUT/chat-DATE-TIME/, so no session overwrites another's.
     """
-    from rich.markup import escape
-
-    from ..chat import Chat, line_reader
+    from ..chat import Chat
+    from ..chat_input import Leave, ModelLoader, is_terminal, leave_on_signals, line_reader
     from ..interpreter import ModelError
+    from ..interpreter.embedding import resolve_model
     from ..profile import ProfileError
     from ..session import open_session
+    from ..terminal import shown
 
     environment = load_env(env)
     if Path(out).exists() and not Path(out).is_dir():
         fail(f"--out {out}: exists and is not a folder")
+    try:
+        resolve_model(model)
+    except ModelError as exc:
+        fail(str(exc))
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     try:
-        session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=trial_runner,
-                                        parallel_pictures=True)
+        session, remarks = open_session(environment, profile_path, out=_session_folder(Path(out)), model=model,
+                                        runner=trial_runner, parallel_pictures=True)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:
         fail(f"profile {profile_path}: cannot be moved aside ({exc.strerror or exc})")
-    try:
-        with err_console.status("loading the sentence model ..."):
-            session.load_model()
-    except ModelError as exc:
-        fail(str(exc))
     for remark in remarks:
-        console.print(f"[yellow]note:[/] {escape(remark)}", soft_wrap=True)
-    talk = Chat(session, console, echo=not sys.stdin.isatty(), table=summary_table)
-    how = "interrupted"
+        console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
+    terminal = is_terminal()
+    loader = ModelLoader(session)
+    talk = Chat(session, console, echo=not sys.stdin.isatty(), preview=preview and terminal, loader=loader)
+    leave_on_signals()
+    how, code = "interrupted", 0
     try:
         try:
             talk.trial()
         except OSError as exc:
             fail(f"cannot write to {out} or {profile_path} ({exc.strerror or exc})")
         console.print("Type a sentence about the obstacles, or /help.  /quit (or Ctrl-D) leaves.")
-        how = talk.run(line_reader(Path(out) / "chat-history.txt"))
+        loader.start()
+        how = talk.run(line_reader(Path(out) / "chat-history.txt"), on_interrupt=lambda: terminal)
     except KeyboardInterrupt:
         how = "interrupted"
+    except Leave as exc:
+        how = exc.name
+    except ModelError as exc:
+        err_console.print(f"[bold red]error:[/] {shown(str(exc), 400)}", soft_wrap=True)
+        how, code = "no sentence model", 2
     finally:
-        session.close()
+        _finish(session, how, profile_path)
+    if loader.loading:           # a model half imported: leave without waiting for the thread
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    if code:
+        raise typer.Exit(code)
+
+
+def _session_folder(out: Path) -> Path:
+    """``OUT/chat-20260101-093000`` (``-2``, ``-3``, ... when two sessions start in the same second)."""
+    stamp = datetime.now().strftime("chat-%Y%m%d-%H%M%S")
+    for n in range(1, 1000):
+        folder = out / (stamp if n == 1 else f"{stamp}-{n}")
+        if not folder.exists():
+            return folder
+    return out / stamp
+
+
+def _finish(session, how: str, profile_path: Path) -> None:
+    """Write the last pictures and save the profile, however the chat ended; quietly if the terminal is gone."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)      # nothing interrupts the last writes
+    worker = session.picture_worker
+    try:
+        waiting = worker is not None and worker.pending()
+        if waiting:
+            with err_console.status("writing the last pictures ..."):
+                drawn = session.close(PICTURE_TIMEOUT)
+        else:
+            drawn = session.close(PICTURE_TIMEOUT)
         try:
             saved = session.save()
         except OSError as exc:
-            err_console.print(f"[bold red]error:[/] profile {profile_path} not saved ({exc.strerror or exc})")
+            _print(f"[bold red]error:[/] profile {relative(profile_path)} not saved ({exc.strerror or exc})", err=True)
         else:
-            console.print(f"\n{how}: profile saved to {escape(str(saved))}", soft_wrap=True)
+            _print(f"\n{how}: profile saved to {relative(saved)}" if saved else f"\n{how}")
+        if not drawn:
+            _print("[yellow]note:[/] some pictures were not finished in time", err=True)
+    finally:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
+def _print(text: str, err: bool = False) -> None:
+    try:
+        (err_console if err else console).print(text, soft_wrap=True)
+    except OSError:       # the terminal hung up: the profile is saved all the same
+        pass

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import List, NoReturn
+from typing import List, NoReturn, Sequence
 
 import typer
 from rich.console import Console
@@ -13,8 +13,10 @@ console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
 
 DEFAULT_OUT = Path("chatmpc-out")
-ENV_HELP = "Environment: A or B (shipped with ChatMPC) or the path of a YAML file."
-MODEL_HELP = "SentenceTransformer model folder or locally cached name (default: all-MiniLM-L6-v2)."
+ENV_HELP = "Environment: A or B (shipped with ChatMPC, any case) or the path of a YAML file."
+ENV_METAVAR = "NAME|FILE"
+MODEL_HELP = "Sentence model: a SentenceTransformer folder, or a name already in the local cache " \
+             "(default: all-MiniLM-L6-v2, shipped). Nothing is ever downloaded."
 
 
 class UsageError(Exception):
@@ -26,18 +28,39 @@ def fail(message: str, code: int = 2) -> NoReturn:
     raise typer.Exit(code)
 
 
-def parse_gamma_options(values: List[str] | None) -> dict[str, float]:
-    """``--gamma vase=0.2`` options into a mapping (types may contain spaces)."""
-    from ..theta import parse_number, split_assignment
+def parse_gamma_options(values: List[str] | None, types: Sequence[str]) -> dict[str, float]:
+    """``--gamma vase=0.2`` options into a mapping of the environment's types: a type's case
+    and spacing do not matter (``VASE=0.2``), and one type given twice is refused."""
+    from ..theta import match_type, parse_number, split_assignment
 
     out: dict[str, float] = {}
     for item in values or []:
         try:
             name, number = split_assignment(item)
-            out[name] = parse_number(number)
+            value = parse_number(number)
         except ValueError as exc:
             raise UsageError(f"--gamma {exc}") from None
+        t = match_type(name, types)
+        if t is None:
+            raise UsageError(f"--gamma: no obstacle of type '{name}' here; types are {', '.join(types)}")
+        if t in out:
+            raise UsageError(f"--gamma {t} given twice ({out[t]:g} and {value:g}); give each type once")
+        out[t] = value
     return out
+
+
+def relative(path) -> str:
+    """A path as the user reads it best: relative to the working folder when it is inside it."""
+    import os
+
+    from ..terminal import shown
+
+    path = Path(path)
+    try:
+        rel = os.path.relpath(path)
+    except ValueError:
+        rel = str(path)
+    return shown(rel if not rel.startswith("..") else str(path), None)
 
 
 def load_env(name: str):
@@ -55,43 +78,64 @@ def write_json(path: Path, payload: dict) -> None:
     write_atomic(Path(path), json.dumps(payload, indent=1) + "\n")
 
 
+PROGRESS_AFTER = 0.3     # seconds: a progress bar for episodes that take longer than this
+
+
 def run_with_progress(env, gamma, controller=None, label: str = "Trial"):
-    """Run one episode, showing a progress bar while it drives."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    """Run one episode; a progress bar appears once it has taken longer than PROGRESS_AFTER."""
+    import time
 
     from ..episode import run_episode
 
-    with Progress(
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("steps"),
-        TimeElapsedColumn(),
-        console=err_console,
-        transient=True,
-    ) as progress:
-        task = progress.add_task(f"{label} in {env.name}", total=env.controller.max_steps)
-        return run_episode(
-            env, gamma, controller=controller, progress=lambda k, total: progress.update(task, completed=k)
-        )
+    started = time.perf_counter()
+    shown: list = []
+
+    def progress(k: int, total: int) -> None:
+        if not shown and time.perf_counter() - started > PROGRESS_AFTER:
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+            bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                           TextColumn("steps"), TimeElapsedColumn(), console=err_console, transient=True)
+            bar.start()
+            shown.append((bar, bar.add_task(f"{label} in {shown_name(env.name)}", total=total)))
+        if shown:
+            bar, task = shown[0]
+            bar.update(task, completed=k)
+
+    try:
+        return run_episode(env, gamma, controller=controller, progress=progress)
+    finally:
+        if shown:
+            shown[0][0].stop()
+
+
+def shown_name(text) -> str:
+    from ..terminal import shown
+
+    return shown(text, 60)
 
 
 def summary_table(env, episode, title: str = "Episode"):
+    """The summary of one episode: goal, gammas, clearance per obstacle, violations, solve times."""
     import numpy as np
     from rich.table import Table
+
+    from ..terminal import shown
 
     table = Table(title=title, title_justify="left", show_header=False, box=None, pad_edge=False)
     table.add_column(style="bold")
     table.add_column()
-    reached = "[green]yes[/]" if episode.reached_goal else "[red]no[/] (stopped at max_steps)"
-    table.add_row("environment", f"{env.name}  ({env.source})")
+    reached = "[green]yes[/]" if episode.reached_goal else "[bold red]no[/] (stopped at max_steps)"
+    table.add_row("environment", f"{shown(env.name, 60)}  ({shown(env.source)})")
     table.add_row("goal reached", f"{reached} after {episode.steps} steps ({episode.steps * env.controller.dt:.1f} s)")
-    table.add_row("gamma", "  ".join(f"{t}={g:.4g}" for t, g in episode.gamma.items()))
-    for o, c in zip(env.obstacles, episode.min_clearance):
-        table.add_row(
-            f"min clearance {o.type}",
-            f"{c:.3f} m   (at {o.position[0]:g}, {o.position[1]:g})",
-        )
+    table.add_row("γ", "  ".join(f"{shown(t, 40)}={g:.4g}" for t, g in list(episode.gamma.items())[:12]))
+    obstacles = list(zip(env.obstacles, episode.min_clearance))
+    for o, c in obstacles[:12]:
+        table.add_row(f"min clearance {shown(o.type, 40)}", f"{c:.3f} m   (at {o.position[0]:g}, {o.position[1]:g})")
+    if len(obstacles) > 12:
+        nearest = min(obstacles, key=lambda oc: oc[1])
+        table.add_row("", f"... and {len(obstacles) - 12} more obstacles; nearest overall "
+                          f"{shown(nearest[0].type, 40)} {nearest[1]:.3f} m")
     v = episode.barrier_violations
     table.add_row("barrier violations", "[green]0[/]" if v == 0 else f"[red]{v}[/] steps softened")
     if episode.steps:
@@ -102,8 +146,6 @@ def summary_table(env, episode, title: str = "Episode"):
             f"SCP iterations median {int(np.median(episode.iterations))}",
         )
     return table
-
-
 
 
 def trial_runner(env, gamma, controller, label):

@@ -1,4 +1,4 @@
-"""``chatmpc interpret``: what sentences do to theta, without running the robot."""
+"""``chatmpc interpret``: what sentences do to θ, without running the robot."""
 
 from __future__ import annotations
 
@@ -8,21 +8,23 @@ from typing import List, Optional
 
 import typer
 
-from .common import ENV_HELP, MODEL_HELP, console, err_console, fail, load_env
+from .common import ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, load_env
 
 
 def interpret(
     text: Optional[List[str]] = typer.Argument(
-        None, help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
+        None, metavar="[TEXT]",
+        help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
     ),
-    env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
-    update: str = typer.Option("multiplicative", "--update", help="Parameter updater: multiplicative or additive."),
+    env: str = typer.Option("A", "--env", "-e", metavar=ENV_METAVAR, help=ENV_HELP),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
+    update: str = typer.Option("multiplicative", "--update", metavar="RULE",
+                               help="Parameter updater: multiplicative or additive."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
 ) -> None:
-    """Show how prompts change theta: the update marker and gamma before and after.
+    """Show how prompts change θ: the update marker and γ before and after.
 
-    Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    θ starts at the environment's gamma0 and is carried from one prompt to the next.
     """
     from rich.markup import escape
     from rich.table import Table

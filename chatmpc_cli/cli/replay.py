@@ -8,16 +8,19 @@ from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, load_env, trial_runner
 
 
 def replay(
-    prompts: Path = typer.Argument(..., help="Text file with one prompt per line (blank lines and # comments skipped)."),
-    env: Optional[List[str]] = typer.Option(None, "--env", "-e", help=ENV_HELP + " Repeatable; default A."),
-    profile: Optional[Path] = typer.Option(None, "--profile", "-p", help="Start from this profile's θ (read only)."),
-    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures and report.md."),
-    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write every trial as JSON here."),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    prompts: Path = typer.Argument(..., metavar="PROMPT_FILE",
+                                   help="Text file with one prompt per line (blank lines and # comments skipped)."),
+    env: Optional[List[str]] = typer.Option(None, "--env", "-e", metavar=ENV_METAVAR,
+                                            help=ENV_HELP + " Repeatable; default A."),
+    profile: Optional[Path] = typer.Option(None, "--profile", "-p", metavar="FILE",
+                                           help="Start from this profile's θ (read only)."),
+    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for the pictures and report.md."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write every trial as JSON here."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
 ) -> None:
     """Replay a prompt file: Trial 1 without a prompt, then one trial per prompt, in each environment.
 
@@ -29,7 +32,7 @@ def replay(
 
     from rich.markup import escape
 
-    from ..files import write_atomic
+    from ..files import slug, write_atomic
     from ..interpreter import Interpreter, ModelError
     from ..profile import ProfileError, read_profile
     from ..replay import PromptFileError, markdown_report, read_prompt_file, replay_environment, trial_record
@@ -73,7 +76,7 @@ def replay(
     runs = []
     for e in environments:
         session = Session(e, out=out, model=model, interpreter=interpreter, theta=theta0,
-                          runner=trial_runner, draw=False)
+                          runner=trial_runner, draw=False, picture_tag=f"replay-{slug(Path(prompts).stem)}-")
         console.print(f"[bold]Environment {escape(e.name)}[/]  ({escape(e.source)})")
         for note in session.notes:
             console.print(f"  [yellow]note:[/] {escape(note)}", soft_wrap=True)

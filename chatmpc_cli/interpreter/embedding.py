@@ -70,30 +70,36 @@ def _set_torch_threads() -> None:
         torch.set_num_threads(wanted)
 
 
+def resolve_model(model: str | os.PathLike | None = None) -> tuple[Path | None, str]:
+    """The model folder (None for a cache name) and the cache key, without loading anything;
+    raises ModelError when ``model`` names a folder that is not a model."""
+    if model is None:
+        path: Path | None = default_model_path()
+        return path, str(path)
+    text = os.fspath(model)
+    if not str(text).strip():
+        raise ModelError("the model name is empty")
+    candidate = Path(text).expanduser()
+    looks_like_path = candidate.exists() or text.startswith((".", "/", "~")) or os.sep in text and text.count("/") != 1
+    path = candidate.resolve() if looks_like_path else None
+    if path is not None:
+        if not path.exists():
+            raise ModelError(f"{text}: no such model folder")
+        if not path.is_dir():
+            raise ModelError(f"{text}: not a SentenceTransformer model folder (it is a file)")
+        if not ((path / "modules.json").is_file() or (path / "config_sentence_transformers.json").is_file()):
+            raise ModelError(f"{text}: not a SentenceTransformer model folder (no modules.json)")
+    return path, str(path) if path is not None else text
+
+
 def load_embedder(model: str | os.PathLike | None = None) -> Embedder:
     """Load a SentenceTransformer model once per process (default: all-MiniLM-L6-v2).
 
     ``model`` is a model folder or a name already in the local cache; nothing is
     ever downloaded.  Raises ModelError with a one-line message.
     """
-    if model is None:
-        path: Path | None = default_model_path()
-        key = str(path)
-    else:
-        text = os.fspath(model)
-        if not str(text).strip():
-            raise ModelError("the model name is empty")
-        candidate = Path(text).expanduser()
-        looks_like_path = candidate.exists() or text.startswith((".", "/", "~")) or os.sep in text and text.count("/") != 1
-        path = candidate.resolve() if looks_like_path else None
-        key = str(path) if path is not None else text
-        if path is not None:
-            if not path.exists():
-                raise ModelError(f"{text}: no such model folder")
-            if not path.is_dir():
-                raise ModelError(f"{text}: not a SentenceTransformer model folder (it is a file)")
-            if not ((path / "modules.json").is_file() or (path / "config_sentence_transformers.json").is_file()):
-                raise ModelError(f"{text}: not a SentenceTransformer model folder (no modules.json)")
+    path, key = resolve_model(model)
+    text = os.fspath(model) if model is not None else key
     with _EMBEDDER_LOCK:
         if key in _EMBEDDERS:
             return _EMBEDDERS[key]
@@ -123,6 +129,9 @@ def load_embedder(model: str | os.PathLike | None = None) -> Embedder:
         except ImportError as exc:
             raise ModelError(f"sentence-transformers is not installed ({exc})") from None
         except Exception as exc:  # any failure inside the library: one line for the user
+            if path is None:       # a name: the library's words are about a hub it may not reach
+                raise ModelError(f"{text}: no such model folder, and no model of that name in the local "
+                                 "cache (models are never downloaded; give a SentenceTransformer folder)") from None
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             where = str(model) if model is not None else str(path)
             raise ModelError(f"cannot load sentence model {where}: {first[:200]}") from None
