@@ -29,9 +29,10 @@ CTRL_C = object()        # yielded by line_reader when Ctrl-C cleared the line
 class Leave(BaseException):
     """SIGTERM or SIGHUP: end the chat now, as on /quit."""
 
-    def __init__(self, name: str):
+    def __init__(self, name: str, number: int):
         super().__init__(name)
         self.name = name
+        self.number = number          # the signal: the chat exits with status 128 + number
 
 
 def leave_on_signals() -> None:
@@ -40,7 +41,7 @@ def leave_on_signals() -> None:
     def handler(number, frame):
         for s in (signal.SIGTERM, signal.SIGHUP):
             signal.signal(s, signal.SIG_IGN)
-        raise Leave({signal.SIGTERM: "terminated", signal.SIGHUP: "hung up"}.get(number, "signal"))
+        raise Leave({signal.SIGTERM: "terminated", signal.SIGHUP: "hung up"}.get(number, "signal"), number)
 
     for s in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, handler)

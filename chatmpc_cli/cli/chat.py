@@ -75,7 +75,7 @@ def chat(
     except KeyboardInterrupt:
         how = "interrupted"
     except Leave as exc:
-        how = exc.name
+        how, code = exc.name, 128 + exc.number
     except ModelError as exc:
         err_console.print(f"[bold red]error:[/] {shown(str(exc), 400)}", soft_wrap=True)
         how, code = "no sentence model", 2
