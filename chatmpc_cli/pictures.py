@@ -53,7 +53,8 @@ def drawing_of(number: int, name: str, episode, prompt: str | None = None) -> Tr
 
 
 def trial_drawings(trials: Sequence) -> tuple[TrialDrawing, ...]:
-    return tuple(mark_identical([drawing_of(t.number, f"Trial {t.number}", t.episode, t.prompt) for t in trials]))
+    """The trials as the pictures draw them (which paths are identical is found where they are drawn)."""
+    return tuple(drawing_of(t.number, f"Trial {t.number}", t.episode, t.prompt) for t in trials)
 
 
 def picture_paths(out: Path, env: Environment, tag: str = "") -> dict[str, Path]:
@@ -76,8 +77,9 @@ def draw(job: PictureJob) -> dict[str, str]:
     from .render import plot_map
     from .render_clearance import plot_clearance
 
-    plot_map(job.env, job.drawings, Path(job.paths["map"]), title=job.title)
-    plot_clearance(job.env, job.drawings, Path(job.paths["clearance"]))
+    drawings = mark_identical(job.drawings)
+    plot_map(job.env, drawings, Path(job.paths["map"]), title=job.title)
+    plot_clearance(job.env, drawings, Path(job.paths["clearance"]))
     return dict(job.paths)
 
 

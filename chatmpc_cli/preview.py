@@ -43,8 +43,9 @@ def _view(env: Environment, drawings: Sequence[TrialDrawing]) -> tuple[np.ndarra
 
 def render(env: Environment, drawings: Sequence[TrialDrawing], width: int = 80, colour: bool = True) -> str:
     """The map as text for a terminal ``width`` columns wide (ANSI colours unless ``colour`` is False)."""
-    import plotext
+    from .lazy import import_plotext
 
+    plotext = import_plotext()
     shown = list(drawings[-SHOWN_TRIALS:])
     centre, half = _view(env, shown)
     plot_height = HEIGHT
@@ -73,8 +74,9 @@ def render(env: Environment, drawings: Sequence[TrialDrawing], width: int = 80, 
 
 
 def _marker(colour: str, coloured: bool):
-    import plotext
+    from .lazy import import_plotext
 
+    plotext = import_plotext()
     if not coloured:
         return "braille"
     return plotext.marker("braille", plotext.pixel(foreground=_rgb(colour)))

@@ -207,3 +207,28 @@ def test_a_model_name_that_is_no_folder_is_refused_without_talk_of_a_hub(tmp_pat
     assert "no-such-model: no such model folder" in result.stderr and "never downloaded" in result.stderr
     for word in ("huggingface", "hub", "connect", "http"):
         assert word not in result.stderr.lower()
+
+
+def test_the_fast_imports_leave_every_library_whole():
+    code = textwrap.dedent(
+        """
+        import sys
+        from chatmpc_cli.lazy import import_cvxpy, import_plotext
+        cvxpy = import_cvxpy()
+        assert "scipy.stats" not in sys.modules              # not on the way to Trial 1
+        x = cvxpy.Variable(2)
+        problem = cvxpy.Problem(cvxpy.Minimize(cvxpy.sum_squares(x - 1)), [x <= 0.5])
+        problem.solve(solver="CLARABEL")
+        assert abs(problem.value - 0.5) < 1e-6
+        import numpy as np
+        import scipy.stats
+        assert scipy.stats.norm.cdf(0.0) == 0.5              # the real module, for whoever needs it
+        from cvxpy.atoms.quantum_rel_entr import entropy
+        assert abs(entropy(np.array([0.5, 0.5])) - np.log(2)) < 1e-12
+        plotext = import_plotext()
+        assert plotext.figure is not None
+        print("OK")
+        """
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0 and "OK" in result.stdout, result.stderr

@@ -10,8 +10,8 @@ from typing import Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, load_env, \
-    relative, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, import_controller, \
+    load_env, relative, trial_runner
 
 PICTURE_TIMEOUT = 60.0      # seconds the chat waits at exit for its last pictures
 
@@ -60,6 +60,7 @@ def chat(
     for remark in remarks:
         console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
     terminal = is_terminal()
+    import_controller()
     loader = ModelLoader(session)
     talk = Chat(session, console, echo=not sys.stdin.isatty(), preview=preview and terminal, loader=loader)
     leave_on_signals()

@@ -72,6 +72,13 @@ def load_env(name: str):
         fail(str(exc))
 
 
+def import_controller() -> None:
+    """Import the control loop's libraries the fast way (see ``lazy.py``) before the first episode."""
+    from ..lazy import import_cvxpy
+
+    import_cvxpy()
+
+
 def write_json(path: Path, payload: dict) -> None:
     from ..files import write_atomic
 

@@ -8,8 +8,8 @@ from typing import List, Optional
 import typer
 
 from ..theta import BOUNDS_TEXT
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, console, err_console, fail, load_env, \
-    parse_gamma_options, relative, run_with_progress, summary_table, write_json
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, console, err_console, fail, import_controller, \
+    load_env, parse_gamma_options, relative, run_with_progress, summary_table, write_json
 
 
 def run(
@@ -30,9 +30,11 @@ def run(
     so runs with other γ never overwrite it.
     """
     from ..environment import ConfigError
-    from ..episode import gamma_for
 
     environment = load_env(env)
+    import_controller()
+    from ..episode import gamma_for
+
     try:
         gammas = gamma_for(environment, parse_gamma_options(gamma, environment.types))
     except (UsageError, ConfigError) as exc:
