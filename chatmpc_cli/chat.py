@@ -11,7 +11,7 @@ shown once.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 from rich.console import Console
 from rich.markup import escape
@@ -56,6 +56,7 @@ class Chat:
         self._shown_pictures: set[str] = set()
         self._problems = 0
         self._last_ctrl_c = False
+        self._lines: Iterator[object] = iter(())   # the reader, for questions back (see confirm)
 
     # ------------------------------------------------------------------ output
 
@@ -148,13 +149,27 @@ class Chat:
 
         self.model_ready()
         try:
-            change = self.session.prompt(text)
+            change = self.session.prompt(text, confirm=self.confirm)
         except PromptError as exc:
             self.problem(f"{exc}; type a sentence, or /help")
             return
         note = f"   [dim]{shown(change.note, 300)}[/]" if change.note else ""
         self.say(f"  marker {chat_text.format_marker(change.marker)}{note}")
         self.after_change(change)
+
+    def confirm(self, question: str) -> bool:
+        """Ask an unsure reading back ("Keep further from the aquarium? [y/N]"); one line
+        from the same reader as the prompts, yes only on y or yes."""
+        self.say("  " + shown(f"{question} [y/N]", 400))
+        try:
+            answer = next(self._lines)
+        except StopIteration:
+            answer = None
+        if not isinstance(answer, str):           # Ctrl-C, end of input, a line that is not UTF-8: no
+            answer = None
+        if self.echo and answer is not None:
+            self.say(f"[dim]{PROMPT}[/]{shown(answer, None)}")
+        return (answer or "").strip().lower() in ("y", "yes")
 
     def command(self, line: str) -> bool:
         """Run one slash command; False means leave."""
@@ -263,9 +278,10 @@ class Chat:
 
         A Ctrl-C during a turn (a trial, the wait for the model) ends that turn; the chat
         goes on when ``on_interrupt()`` says so (on a terminal), else it leaves."""
+        self._lines = iter(lines)
         while True:
             try:
-                for line in lines:
+                for line in self._lines:
                     if not self.handle(line):
                         return "interrupted" if line is CTRL_C else "quit"
                 return "end of input"
