@@ -140,9 +140,11 @@ def oklch(lightness: float, chroma: float, hue: float) -> str:
 
 
 def trial_colour(number: int) -> str:
-    """A trial's colour, the same in every picture of the session: hues a golden angle apart at
-    one perceived lightness, so that every trial reads alike on white and no two are the same."""
-    return oklch(0.56, 0.17, 0.70 + (max(number, 1) - 1) * GOLDEN)
+    """A trial's colour, the same in every picture of the session: hues a golden angle apart (no
+    two the same), and odd and even trials a little darker and lighter, so that the trials five
+    apart, whose hues come closest among those drawn in colour together, still differ."""
+    n = max(number, 1)
+    return oklch(0.52 if n % 2 else 0.62, 0.16, 0.70 + (n - 1) * GOLDEN)
 
 
 def type_colour(index: int) -> str:

@@ -81,7 +81,7 @@ def test_controller_benchmark_smoke(tmp_path):
 
 
 @pytest.mark.skipif(
-    not (ROOT / "chatmpc_cli" / "cli.py").exists(), reason="the chatmpc command is not in this tree"
+    not (ROOT / "chatmpc_cli" / "__main__.py").exists(), reason="the chatmpc command is not in this tree"
 )
 def test_cli_startup_smoke(tmp_path):
     out = tmp_path / "startup.json"
@@ -96,11 +96,14 @@ def test_cli_startup_smoke(tmp_path):
 
 
 def test_chat_turn_benchmark_smoke(tmp_path):
-    """Two timed chat turns with the real sentence model: the record lists each part of a turn."""
+    """One chat start and two timed turns on a pseudo-terminal with the real sentence model: the
+    record has the start, the text and the pictures of each turn."""
+    pytest.importorskip("pexpect")
     out = tmp_path / "turn.json"
-    result = _run("chat_turn.py", "--turns", "2", "--json", str(out))
+    result = _run("chat_turn.py", "--turns", "2", "--starts", "1", "--json", str(out))
     assert result.returncode == 0, result.stderr[-2000:]
-    data = json.loads(out.read_text())
+    (data,) = json.loads(out.read_text())["results"]
     assert data["environment"] == "A" and data["turns"] == 2 and len(data["rows"]) == 2
-    for part in ("interpret", "episode", "pictures", "total"):
-        assert part in data["summary"]
+    for part in ("start", "text", "pictures"):
+        assert set(data[part]) >= {"median", "min", "max", "samples"}
+    assert all(r["pictures"] >= r["text"] > 0 for r in data["rows"])

@@ -75,10 +75,10 @@ def test_colours_stay_distinct_for_any_number_of_trials_and_types():
     # the trials drawn in colour at once are far apart; each is the same in every picture
     for start in range(1, 93):
         window = trials[start - 1:start - 1 + drawing.COLOURED_TRIALS]
-        assert min(math.dist(rgb(a), rgb(b)) for a, b in itertools.combinations(window, 2)) > 25
+        assert min(math.dist(rgb(a), rgb(b)) for a, b in itertools.combinations(window, 2)) > 40
     assert drawing.trial_colour(3) == drawing.trial_colour(3)
     # obstacle fills stay pale, trial lines dark enough to read on white
-    assert all(sum(rgb(c)) / 3 > 170 for c in types) and all(sum(rgb(c)) / 3 < 150 for c in trials)
+    assert all(sum(rgb(c)) / 3 > 170 for c in types) and all(sum(rgb(c)) / 3 < 160 for c in trials)
 
 
 def test_the_newest_trials_in_colour_older_ones_grey_and_summarized(env_a):
