@@ -192,7 +192,8 @@ def test_no_preview_and_ctrl_d_leaves(tmp_path):
     child.expect("Trial 1 in B")
     child.expect("chatmpc>")
     assert "(now)" not in child.before and not BRAILLE.search(child.before)
-    child.sendline("/set vase=0.2")
+    child.sendline("/set VASE=0.2")                       # type names in any case
+    child.expect(loose("θ vase 0.4 → 0.2  toy 0.4"))
     child.expect(loose("Trial 2  goal"))
     child.expect("chatmpc>")
     assert "(now)" not in child.before and not BRAILLE.search(child.before)
@@ -216,6 +217,15 @@ def test_a_corrupt_profile_is_backed_up_and_a_fresh_one_started(tmp_path):
     assert "θ in A: vase=0.4  toy=0.4" in result.stdout
     assert "end of input: profile saved" in result.stdout
     assert load(profile)["history"][0]["kind"] == "start"
+
+
+@pytest.mark.slow
+def test_a_model_name_that_cannot_be_loaded_ends_the_chat_at_the_first_sentence(tmp_path):
+    result = chatmpc("chat", "--model", "no-such-model", "--out", tmp_path / "o", cwd=tmp_path,
+                     input="Separate from the vase.\n/quit\n")
+    assert result.returncode == 2 and "Traceback" not in result.stderr + result.stdout
+    assert "Trial 1 in A" in result.stdout and "profile saved" in result.stdout     # Trial 1 ran, nothing lost
+    assert "no-such-model: no such model folder" in result.stderr and "hub" not in result.stderr.lower()
 
 
 def test_a_model_folder_that_is_no_model_is_refused_before_any_work(tmp_path):

@@ -232,3 +232,13 @@ def test_the_fast_imports_leave_every_library_whole():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0 and "OK" in result.stdout, result.stderr
+
+
+def test_the_readme_says_how_to_install_in_a_virtual_environment_and_with_cpu_torch():
+    from conftest import ROOT
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    quick = readme[readme.index("## Quick start"):readme.index("## Commands")]
+    assert "python3 -m venv" in quick and "CUDA build" in quick
+    assert "pip install torch --index-url https://download.pytorch.org/whl/cpu" in quick
+    assert quick.index("download.pytorch.org") < quick.rindex("pip install .")     # torch first, then ChatMPC

@@ -128,6 +128,11 @@ def test_the_map_marks_misses_and_softened_steps_and_keeps_its_size_as_the_legen
         texts = [t.get_text() for legend in ax.findobj(lambda a: type(a).__name__ == "Legend")
                  for t in legend.get_texts()]
         if ds is many:
+            lines = ax.get_lines()
+            paths = [line for line in lines if line.get_label().startswith(("Trial 20", "Trial 19"))]
+            current, before = sorted(paths, key=lambda line: line.get_label(), reverse=True)
+            assert current.get_zorder() > before.get_zorder() and current.get_linewidth() > before.get_linewidth()
+            assert current.get_alpha() == 1.0 > before.get_alpha()          # on top, thick; earlier ones lighter
             assert "goal not reached" in texts and any(t.startswith("barrier softened") for t in texts)
             assert "Trials 1–12 (earlier, in grey)" in texts and sum(t.startswith("Trial ") for t in texts) == 8
         if env is seven:
