@@ -13,6 +13,10 @@ checkout with ``--tree`` to compare, both measured in the same run):
             and is not counted);
   pictures  from Enter to both pictures (map and clearance) rewritten on disk.
 
+Wall times on a busy machine grow with its load; the CPU time the chat process
+itself used (start: up to the prompt; text: per turn, mean) does much less, so
+both are printed.
+
 The prompts alternate between keeping away and coming closer, so that θ
 changes on every turn.  Reported: median, minimum and maximum of each.
 """
@@ -54,7 +58,17 @@ def spawn(tree: Path, out: Path, env_name: str):
                          cwd=str(out.parent), env=env, encoding="utf-8", timeout=300, dimensions=(50, 120))
 
 
-def time_start(tree: Path, tmp: Path, env_name: str, i: int) -> float:
+def cpu_seconds(pid: int) -> float | None:
+    """CPU time (user + system) the process has used so far, its children not counted; None off Linux."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def time_start(tree: Path, tmp: Path, env_name: str, i: int) -> tuple[float, float | None]:
     out = tmp / f"start-{tree.name}-{i}"
     out.mkdir()
     t0 = time.perf_counter()
@@ -62,11 +76,12 @@ def time_start(tree: Path, tmp: Path, env_name: str, i: int) -> float:
     child.expect("Trial 1 in")
     child.expect_exact(PROMPT)
     elapsed = time.perf_counter() - t0
+    cpu = cpu_seconds(child.pid)
     child.sendline("/quit")
     child.expect(["profile saved", "quit"])
     child.expect(__import__("pexpect").EOF)
     child.close()
-    return elapsed
+    return elapsed, cpu
 
 
 def _pictures(out: Path, env_name: str) -> list[Path]:
@@ -99,15 +114,18 @@ def time_turns(tree: Path, tmp: Path, env_name: str, turns: int) -> list[dict]:
     rows = []
     for k in range(turns):
         before = _stamp(paths)
+        cpu0 = cpu_seconds(child.pid)
         t0 = time.perf_counter()
         child.sendline(PROMPTS[k % len(PROMPTS)])
         child.expect(TRIAL)
         child.expect_exact(PROMPT)
         text = time.perf_counter() - t0
+        cpu1 = cpu_seconds(child.pid)
         deadline = t0 + 60
         while any(a == b for a, b in zip(_stamp(paths), before)) and time.perf_counter() < deadline:
             time.sleep(0.005)
-        rows.append({"prompt": PROMPTS[k % len(PROMPTS)], "text": text, "pictures": time.perf_counter() - t0})
+        rows.append({"prompt": PROMPTS[k % len(PROMPTS)], "text": text, "pictures": time.perf_counter() - t0,
+                     "text_cpu": None if cpu0 is None else cpu1 - cpu0})
         time.sleep(0.3)                          # a person reads before typing again
     child.sendline("/quit")
     child.expect(__import__("pexpect").EOF, timeout=120)
@@ -122,10 +140,14 @@ def stats(values: list[float]) -> dict:
 def measure(tree: Path, env_name: str, turns: int, starts: int) -> dict:
     with tempfile.TemporaryDirectory(prefix="chatmpc-turn-") as tmp:
         tmp = Path(tmp)
-        start = [time_start(tree, tmp, env_name, i) for i in range(starts)]
+        starts_ = [time_start(tree, tmp, env_name, i) for i in range(starts)]
         rows = time_turns(tree, tmp, env_name, turns)
-    return {"tree": str(tree), "environment": env_name, "turns": turns, "start": stats(start),
-            "text": stats([r["text"] for r in rows]), "pictures": stats([r["pictures"] for r in rows]), "rows": rows}
+    cpu = [c for _, c in starts_ if c is not None]
+    text_cpu = [r["text_cpu"] for r in rows if r["text_cpu"] is not None]
+    return {"tree": str(tree), "environment": env_name, "turns": turns, "start": stats([w for w, _ in starts_]),
+            "text": stats([r["text"] for r in rows]), "pictures": stats([r["pictures"] for r in rows]),
+            "start_cpu": stats(cpu) if cpu else None,
+            "text_cpu_mean": sum(text_cpu) / len(text_cpu) if text_cpu else None, "rows": rows}
 
 
 def main(argv=None) -> int:
@@ -142,11 +164,14 @@ def main(argv=None) -> int:
     trees = [t.resolve() for t in (args.tree or [_ROOT])]
     results = [measure(tree, args.env, args.turns, args.starts) for tree in trees]
     print(f"chat in environment {args.env}: {args.starts} starts, {args.turns} timed prompts per tree "
-          f"(seconds; median [min-max])")
-    print(f"{'tree':40s} {'start':>20s} {'text':>20s} {'pictures':>20s}")
+          f"(wall seconds, median [min-max]; CPU seconds of the chat process, its children not counted)")
+    print(f"load average at the end: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    print(f"{'tree':32s} {'start':>18s} {'text':>18s} {'pictures':>18s} {'start CPU':>10s} {'text CPU':>9s}")
     for r in results:
         cells = [f"{r[k]['median']:.3f} [{r[k]['min']:.2f}-{r[k]['max']:.2f}]" for k in ("start", "text", "pictures")]
-        print(f"{r['tree'][-40:]:40s} " + " ".join(f"{c:>20s}" for c in cells))
+        cpu = f"{r['start_cpu']['median']:.2f}" if r["start_cpu"] else "-"
+        text_cpu = f"{r['text_cpu_mean']:.3f}" if r["text_cpu_mean"] is not None else "-"
+        print(f"{r['tree'][-32:]:32s} " + " ".join(f"{c:>18s}" for c in cells) + f" {cpu:>10s} {text_cpu:>9s}")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps({"results": results}, indent=1) + "\n", encoding="utf-8")

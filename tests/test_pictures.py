@@ -11,7 +11,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +20,7 @@ from chatmpc_cli import drawing
 from chatmpc_cli.drawing import TrialDrawing, legend_texts
 from chatmpc_cli.environment import load_environment
 from chatmpc_cli.episode import run_episode
-from chatmpc_cli.pictures import PictureJob, PictureWorker, drawing_of, picture_paths, trial_drawings
+from chatmpc_cli.pictures import PictureJob, PictureWorker, drawing_of, picture_paths
 from chatmpc_cli.session import Session
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -34,33 +34,59 @@ def chat(
     Trial 1 runs with the current θ; then type sentences or /help for the commands.
     The pictures of a session go to OUT/chat-DATE-TIME/, so no session overwrites another's.
     """
-    from ..chat import Chat
-    from ..chat_input import Leave, ModelLoader, is_terminal, leave_on_signals, line_reader
-    from ..interpreter import ModelError
-    from ..interpreter.embedding import resolve_model
-    from ..profile import ProfileError
-    from ..session import open_session
     from ..terminal import shown
 
     environment = load_env(env)
-    if Path(out).exists() and not Path(out).is_dir():
+    _check(Path(out), model)
+    profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
+    session, remarks = _open(environment, profile_path, Path(out), model)
+    for remark in remarks:
+        console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
+    import_controller()
+    code, loading = _talk(session, Path(out), profile_path, preview)
+    if loading:           # a model half imported: leave without waiting for its thread
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    if code:
+        raise typer.Exit(code)
+
+
+def _check(out: Path, model: str | None) -> None:
+    """The options that can be checked before any work."""
+    from ..interpreter import ModelError
+    from ..interpreter.embedding import resolve_model
+
+    if out.exists() and not out.is_dir():
         fail(f"--out {out}: exists and is not a folder")
     try:
         resolve_model(model)
     except ModelError as exc:
         fail(str(exc))
-    profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
+
+
+def _open(environment, profile_path: Path, out: Path, model: str | None):
+    from ..profile import ProfileError
+    from ..session import open_session
+
     try:
-        session, remarks = open_session(environment, profile_path, out=_session_folder(Path(out)), model=model,
-                                        runner=trial_runner, parallel_pictures=True)
+        return open_session(environment, profile_path, out=_session_folder(out), model=model,
+                            runner=trial_runner, parallel_pictures=True)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:
         fail(f"profile {profile_path}: cannot be moved aside ({exc.strerror or exc})")
-    for remark in remarks:
-        console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
+
+
+def _talk(session, out: Path, profile_path: Path, preview: bool) -> tuple[int, bool]:
+    """Trial 1, then the lines typed until the chat ends, however it ends; the exit status and
+    whether the model is still loading."""
+    from ..chat import Chat
+    from ..chat_input import Leave, ModelLoader, is_terminal, leave_on_signals, line_reader
+    from ..interpreter import ModelError
+    from ..terminal import shown
+
     terminal = is_terminal()
-    import_controller()
     loader = ModelLoader(session)
     talk = Chat(session, console, echo=not sys.stdin.isatty(), preview=preview and terminal, loader=loader)
     leave_on_signals()
@@ -72,7 +98,7 @@ def chat(
             fail(f"cannot write to {out} or {profile_path} ({exc.strerror or exc})")
         console.print("Type a sentence about the obstacles, or /help.  /quit (or Ctrl-D) leaves.")
         loader.start()
-        how = talk.run(line_reader(Path(out) / "chat-history.txt"), on_interrupt=lambda: terminal)
+        how = talk.run(line_reader(out / "chat-history.txt"), on_interrupt=lambda: terminal)
     except KeyboardInterrupt:
         how = "interrupted"
     except Leave as exc:
@@ -82,12 +108,7 @@ def chat(
         how, code = "no sentence model", 2
     finally:
         _finish(session, how, profile_path)
-    if loader.loading:           # a model half imported: leave without waiting for the thread
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(code)
-    if code:
-        raise typer.Exit(code)
+    return code, loader.loading
 
 
 def _session_folder(out: Path) -> Path:

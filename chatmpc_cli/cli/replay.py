@@ -19,7 +19,8 @@ def replay(
     profile: Optional[Path] = typer.Option(None, "--profile", "-p", metavar="FILE",
                                            help="Start from this profile's θ (read only)."),
     out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for the pictures and report.md."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write every trial as JSON here."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH",
+                                             help="Also write every trial as JSON here."),
     model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
 ) -> None:
     """Replay a prompt file: Trial 1 without a prompt, then one trial per prompt, in each environment.
