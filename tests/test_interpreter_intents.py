@@ -229,7 +229,7 @@ def read_set(name):
     ("dev2", 0.94, 6, 0.06),
     pytest.param("test", 0.97, 0, 0.05, marks=pytest.mark.xfail(
         reason="the target (97 % exact, 0 reversed) is not met on the held-out test set yet: measured "
-               "TEST_FIGURE (python benchmarks/interpreter.py)", strict=False)),
+               "91.9 % exact, 6 reversed entries, 4.5 % asked (python benchmarks/interpreter.py)", strict=False)),
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

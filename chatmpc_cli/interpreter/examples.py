@@ -47,9 +47,18 @@ def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tupl
 
     ``intents/<class>.txt`` hold one clause per line with ``{obj}`` for the type;
     ``intents/grammar.txt`` is the phrase grammar (``grammar.py``), each of its
-    clauses cut as the interpreter cuts a prompt; ``paper_table1.tsv`` holds the
-    paper's prompts with their markers.
+    clauses cut as the interpreter cuts a prompt (left out with ``grammar=False``);
+    ``paper_table1.tsv`` holds the paper's prompts with their markers.
     """
+    return _examples(folder, grammar)[1]
+
+
+def load_example_sets(folder: Path | None = None) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
+    """The hand-written examples (with the paper's) and all the examples, read once."""
+    return _examples(folder, True)
+
+
+def _examples(folder: Path | None, grammar: bool) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
     folder = data_path("prompts") if folder is None else Path(folder)
     examples: list[tuple[str, str]] = []
     for label in CLASSES:
@@ -65,8 +74,8 @@ def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tupl
                 if "{obj}" not in pronoun and pronoun != line:
                     examples.append((" ".join(pronoun.split()), label))
     rules = folder / "intents" / "grammar.txt"
-    if grammar and rules.is_file():
-        examples.extend(_grammar_examples(rules))
+    generated = _grammar_examples(rules) if grammar and rules.is_file() else []
+    paper_examples: list[tuple[str, str]] = []
     paper = folder / "paper_table1.tsv"
     if paper.is_file():
         for line in paper.read_text(encoding="utf-8").splitlines():
@@ -79,8 +88,8 @@ def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tupl
                 values = {marker[t] for t in unit.types}
                 if len(values) == 1:
                     label = {v: k for k, v in MARKER_OF_CLASS.items()}[values.pop()]
-                    examples.append((unit.text, label))
-    return examples
+                    paper_examples.append((unit.text, label))
+    return examples + paper_examples, examples + generated + paper_examples
 
 
 _GRAMMAR_VERSION = "1"     # bump when expand() or the clause splitter changes what the grammar gives
@@ -113,12 +122,11 @@ def _grammar_examples(rules: Path) -> list[tuple[str, str]]:
 def example_words(examples: list[tuple[str, str]]) -> dict[str, int]:
     """The words of the example sentences with their counts (lower case): the
     vocabulary spelling is corrected towards, and words that never name a type."""
-    counts: dict[str, int] = {}
-    for text, _ in examples:
-        for word in re.findall(r"[a-z]+", text.lower()):
-            if word != PLACEHOLDER:
-                counts[word] = counts.get(word, 0) + 1
-    return counts
+    from collections import Counter
+
+    counts = Counter(re.findall(r"[a-z]+", "\n".join(text for text, _ in examples).lower()))
+    counts.pop(PLACEHOLDER, None)
+    return dict(counts)
 
 
 def _examples_digest(examples: list[tuple[str, str]]) -> str:

@@ -12,7 +12,7 @@ from ..theta import GAMMA_MIN
 from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
-from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_examples
+from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
 from .mentions import Mention, _english_words, find_mentions
 from .nouns import MAP_SIMILARITY, NounMatcher, noun_candidates
 from .polarity import comparative, ellipsis
@@ -65,13 +65,13 @@ class Interpreter:
         """Load the model and train the classifier now (otherwise on first use)."""
         if self._classifier is None:
             embedder = self._embedder if self._embedder is not None else load_embedder(self.model)
-            examples = load_examples(self._examples_folder)
+            hand, examples = load_example_sets(self._examples_folder)
             self._classifier = _trained_classifier(embedder, examples)
             self._embedder = embedder
             self._words = example_words(examples)
             # words that never name a type: those of the hand-written examples (robot, goal, room ...);
             # the grammar's (baby, bottles, patient ...) may
-            self._noun_words = example_words(load_examples(self._examples_folder, grammar=False))
+            self._noun_words = example_words(hand)
         if self._nouns is None:
             self._nouns = NounMatcher(self._embedder.encode, self.types, self.aliases)
         return self

@@ -151,7 +151,7 @@ class TokenHead:
         arrays = {f"m{k}_{name}": m[name].astype(np.float16) for k, m in enumerate(self.members) for name in _PARAMS}
         if self.sentence_head is not None:
             arrays["sentence_coef"], arrays["sentence_intercept"] = self.sentence_head
-        np.savez_compressed(path, fingerprint=np.array(self.fingerprint), digest=np.array(self.digest), **arrays)
+        np.savez(path, fingerprint=np.array(self.fingerprint), digest=np.array(self.digest), **arrays)
 
     @classmethod
     def load(cls, path: Path) -> "TokenHead":
