@@ -8,7 +8,9 @@ Run it after changing the examples or to train for another sentence model:
 
     python scripts/train_token_head.py [--model PATH] [--out FILE] [--seeds 0,1,2] [--epochs 20]
 
-Deterministic for a given torch build: seeds fix the initialisation and the order.
+Deterministic for a given torch build and thread count: seeds fix the initialisation and
+the order (the shipped file: the defaults, CHATMPC_TORCH_THREADS=1, about five minutes on
+two busy cores).
 """
 
 from __future__ import annotations
