@@ -13,8 +13,9 @@ from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
+from .lexicon import wordnet
 from .mentions import Mention, _english_words, find_mentions
-from .nouns import MAP_SIMILARITY, NounMatcher, noun_candidates
+from .nouns import NounMatcher, noun_candidates
 from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
@@ -73,7 +74,7 @@ class Interpreter:
             # the grammar's (baby, bottles, patient ...) may
             self._noun_words = example_words(hand)
         if self._nouns is None:
-            self._nouns = NounMatcher(self._embedder.encode, self.types, self.aliases)
+            self._nouns = NounMatcher(self._embedder.encode, self.types, self.aliases, wordnet)
         return self
 
     def with_types(self, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None) -> "Interpreter":
@@ -125,6 +126,8 @@ class Interpreter:
     def _mentions(self, text: str) -> list[Mention]:
         mentions = find_mentions(text, self.types, self.aliases)
         if self._nouns is not None:
+            # a word that names another kind of the same thing is no typo ("tricycle" for bicycle)
+            mentions = [m for m in mentions if m.kind != "typo" or " " in m.text or not self._nouns.kin(m.text, m.type)]
             mentions += self._nouns.mentions(text, mentions, self._noun_words)
         return mentions
 
@@ -158,7 +161,7 @@ class Interpreter:
             reasons.append(f"confidence {below(weakest, self.threshold)}")
         if gap < self.margin:
             reasons.append(f"two readings within {gap:.3f} of each other (< {self.margin:g})")
-        unsure_words = {t: m.text for t, m in near.items() if m.similarity < MAP_SIMILARITY and marker[t]}
+        unsure_words = {t: m.text for t, m in near.items() if not m.sure and marker[t]}
         if unsure_words:
             weakest = min([weakest] + [near[t].similarity for t in unsure_words])
             reasons.append("not sure " + ", ".join(f"'{w}' means the {t}" for t, w in unsure_words.items()))
@@ -190,7 +193,8 @@ class Interpreter:
         notes = []
         for m in sorted(mentions, key=lambda m: m.start):
             if m.kind == "near":
-                notes.append(f"read '{m.text}' as {m.type} (similarity {m.similarity:.2f})")
+                why = f"WordNet: {m.relation}; " if m.relation else ""
+                notes.append(f"read '{m.text}' as {m.type} ({why}similarity {m.similarity:.2f})")
             elif m.kind in ("typo", "part") or (m.kind == "name" and not m.exact):
                 notes.append(f"read '{m.text}' as {m.type}")
         return list(dict.fromkeys(notes))

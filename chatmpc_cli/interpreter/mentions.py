@@ -29,6 +29,8 @@ class Mention:
     text: str
     kind: str = "name"          # name, alias, typo, part, all (words for every obstacle), near (a nearby noun)
     similarity: float = 1.0     # for kind "near": cosine similarity of the noun to the type
+    relation: str = ""          # for kind "near": what WordNet says of the noun and the type ("" for nothing)
+    sure: bool = True           # for kind "near": sure enough to apply without asking
 
     @property
     def exact(self) -> bool:

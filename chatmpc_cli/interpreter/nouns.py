@@ -1,12 +1,24 @@
-"""The user's words for things: a noun that is no type but means one ("bicycle" for bike).
+"""The user's words for things: a noun that is no type but means one ("settee" for sofa).
 
 After string matching (``mentions.py``), the nouns of a prompt that name no
-type are compared with the types in the sentence model's embedding space
-(cosine similarity of "noun" and "the noun" to "type" and "the type", averaged).
-A noun at least ``MAP_SIMILARITY`` from one type, and clearly nearer to it than
-to any other, is read as that type with a note; one between
-``ASK_SIMILARITY`` and ``MAP_SIMILARITY`` is read so too, but the interpreter
-asks first; one farther from every type is no obstacle here.
+type are compared with the types in two ways:
+
+* **WordNet** (``lexicon.py``): the noun means the type (they share a synset:
+  couch, sofa), is a kind of it (settee, a small sofa; up to two steps below
+  the type's first meaning), or is a close, specific word above it and above
+  no other type here (child for toddler; never a word as general as person,
+  device or container: at most ``BROADER_LIMIT`` meanings below it).  Two
+  different kinds of one thing (chair and sofa, both seats; oven and stove,
+  both kitchen appliances) are *kin*: not the same obstacle.
+* **the sentence model**: cosine similarity of "noun" and "the noun" to
+  "type" and "the type" (and to the type's aliases), averaged.
+
+A noun WordNet relates to a type and at least ``FLOOR_SIMILARITY`` from it is
+read as that type, sure.  Without such a relation the similarity alone
+decides, and it is trusted less: at least ``MAP_SIMILARITY`` (and clearly
+nearer that type than any other) is sure, ``ASK_SIMILARITY`` and more is read
+so but asked about; kin are never sure.  A noun farther from every type is no
+obstacle here ("piano").
 
 Only words where an obstacle would stand are looked at: after an article, a
 possessive or a preposition ("from the couch", "my bike"), never a word of the
@@ -15,16 +27,22 @@ example sentences (robot, goal, distance, room ...) or a function word.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Callable, Collection, Mapping, Sequence
 
 import numpy as np
 
+from .lexicon import WordNet
 from .mentions import Mention
 from .text import _tokenize
 
 MAP_SIMILARITY = 0.75
 ASK_SIMILARITY = 0.62
 MARGIN = 0.12             # over the second-nearest type
+FLOOR_SIMILARITY = 0.3    # a WordNet relation is trusted down to this similarity
+BROADER_LIMIT = 100       # a broader word stands for one type only if this few meanings lie below it
+KIN_LIMIT = 250           # kin: two kinds of one thing this specific
+STEPS = 3                 # how far up WordNet's hierarchy a relation is looked for
 
 _OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that", "these", "those",
             "from", "around", "near", "past", "by", "to", "of", "with", "about", "for", "beside", "behind",
@@ -33,6 +51,8 @@ _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", 
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
              "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}
+_STRONG = ("synonym", "narrower", "broader")
+_SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}"}
 
 
 def noun_candidates(text: str, taken: Collection[int], dictionary: Collection[str]) -> list[tuple[int, int, str]]:
@@ -57,17 +77,112 @@ def _unknown(word: str, dictionary: Collection[str]) -> bool:
     return word.isalpha() and len(word) >= 3 and word not in _FUNCTION and word not in dictionary
 
 
+@dataclass(frozen=True)
+class Relation:
+    """What WordNet says of a noun and a type: kind, steps up from each to where they meet."""
+
+    kind: str                 # synonym, narrower (the noun is a kind of the type), broader, kin
+    steps: int
+    apex: str                 # the meaning where they meet
+
+    @property
+    def strong(self) -> bool:
+        return self.kind in _STRONG
+
+    def says(self, type_name: str) -> str:
+        return _SAYS[self.kind].format(type_name)
+
+
+class Lexical:
+    """WordNet relations between nouns and the types of one environment."""
+
+    def __init__(self, wordnet: WordNet, types: Sequence[str]):
+        self.wordnet = wordnet
+        self.types = tuple(types)
+        self._type_ancestors: dict[str, dict[int, int] | None] = {}
+
+    def _meanings(self, words: str, first_only: bool) -> tuple[list[int], int]:
+        """The physical meanings of a word or compound, and 1 when only its last word was found
+        (a "glass table" is one step below "table")."""
+        wn = self.wordnet
+        for form, extra in ((words, 0), (words.replace(" ", ""), 0), (words.split()[-1], 1)):
+            if extra and " " not in words:
+                break
+            found = [o for o in wn.senses(form) if wn.synset(o).physical]
+            if found:
+                return (found[:1] if first_only else found), extra
+        return [], 0
+
+    def _ancestors_of_type(self, type_name: str) -> dict[int, int] | None:
+        if type_name not in self._type_ancestors:
+            meanings, extra = self._meanings(type_name, first_only=True)
+            self._type_ancestors[type_name] = (
+                {o: k + extra for o, k in self.wordnet.ancestors(meanings[0], STEPS).items()} if meanings else None)
+        return self._type_ancestors[type_name]
+
+    def relations(self, noun: str) -> dict[str, Relation]:
+        """The closest relation of the noun to each type WordNet relates it to."""
+        meanings, extra = self._meanings(noun, first_only=False)
+        if not meanings:
+            return {}
+        mine: dict[int, int] = {}
+        for m in meanings:
+            for o, k in self.wordnet.ancestors(m, STEPS).items():
+                mine[o] = min(mine.get(o, 99), k + extra)
+        out: dict[str, Relation] = {}
+        for t in self.types:
+            theirs = self._ancestors_of_type(t)
+            if not theirs:
+                continue
+            best = None
+            for o in mine.keys() & theirs.keys():
+                rel = self._relation(mine[o], theirs[o], o)
+                if rel is not None and (best is None or (not best.strong, best.steps) > (not rel.strong, rel.steps)):
+                    best = rel
+            if best is not None:
+                out[t] = best
+        broader = [t for t, r in out.items() if r.kind == "broader"]
+        if len(broader) > 1:          # a word for several types here names none of them
+            out = {t: r for t, r in out.items() if t not in broader}
+        return out
+
+    def _relation(self, i: int, j: int, apex: int) -> Relation | None:
+        name = self.wordnet.synset(apex).words[0]
+        if i == 0 and j == 0:
+            return Relation("synonym", 0, name)
+        if j == 0 and i <= 2:
+            return Relation("narrower", i, name)
+        below = self.wordnet.below(apex)
+        if i == 0 and j <= 2 and below <= BROADER_LIMIT:
+            return Relation("broader", j, name)
+        if i and j and i + j <= 3 and below <= KIN_LIMIT:
+            return Relation("kin", i + j, name)
+        return None
+
+
 class NounMatcher:
-    """Nearest type of a noun in the embedding space; embeddings are cached."""
+    """Nearest type of a noun in WordNet and in the embedding space; embeddings are cached."""
 
     def __init__(self, encode: Callable[[Sequence[str]], np.ndarray], types: Sequence[str],
-                 aliases: Mapping[str, Sequence[str]] | None = None):
+                 aliases: Mapping[str, Sequence[str]] | None = None,
+                 wordnet: "WordNet | Callable[[], WordNet | None] | None" = None):
         self._encode = encode
         self.types = tuple(types)
         self._cache: dict[str, np.ndarray] = {}
         # every name of a type (its own and its aliases'): a noun is as near a type as to its nearest name
         self._names = [(k, name) for k, t in enumerate(self.types) for name in (t, *(aliases or {}).get(t, ()))]
         self._types = self._vectors([name for _, name in self._names])
+        self._wordnet = wordnet           # or a function giving it, called on the first noun
+        self._lexical: Lexical | None = None
+
+    @property
+    def lexical(self) -> Lexical | None:
+        if self._lexical is None and self._wordnet is not None:
+            wn = self._wordnet if isinstance(self._wordnet, WordNet) else self._wordnet()
+            self._wordnet = None
+            if wn is not None:
+                self._lexical = Lexical(wn, self.types)
+        return self._lexical
 
     def _vectors(self, words: Sequence[str]) -> np.ndarray:
         missing = [w for w in dict.fromkeys(w.lower() for w in words) if w not in self._cache]
@@ -78,27 +193,58 @@ class NounMatcher:
                 self._cache[w] = v / max(float(np.linalg.norm(v)), 1e-12)
         return np.stack([self._cache[w.lower()] for w in words])
 
-    def nearest(self, nouns: Sequence[str]) -> list[tuple[str, float, float]]:
-        """For each noun: the nearest type, its similarity, and the second-nearest's."""
-        if not nouns:
-            return []
+    def similarities(self, nouns: Sequence[str]) -> np.ndarray:
+        """Similarity of each noun (rows) to each type (columns): to the type's nearest name."""
         by_name = self._vectors(nouns) @ self._types.T
         S = np.full((len(nouns), len(self.types)), -1.0)
         for j, (k, _) in enumerate(self._names):
             S[:, k] = np.maximum(S[:, k], by_name[:, j])
+        return S
+
+    def nearest(self, nouns: Sequence[str]) -> list[tuple[str, float, float]]:
+        """For each noun: the nearest type in the embedding space, its similarity, and the second-nearest's."""
+        if not nouns:
+            return []
         out = []
-        for row in S:
+        for row in self.similarities(nouns):
             order = np.argsort(-row)
             second = float(row[order[1]]) if len(order) > 1 else -1.0
             out.append((self.types[int(order[0])], float(row[order[0]]), second))
         return out
 
+    def match(self, noun: str, sims: np.ndarray) -> tuple[str, float, Relation | None, bool] | None:
+        """The type a noun stands for: (type, similarity, WordNet's relation, sure), or None."""
+        relations = self.lexical.relations(noun) if self.lexical is not None else {}
+        strong = [(t, r) for t, r in relations.items() if r.strong and sims[self.types.index(t)] >= FLOOR_SIMILARITY]
+        if strong:
+            strong.sort(key=lambda tr: (tr[1].steps, -sims[self.types.index(tr[0])]))
+            t, rel = strong[0]
+            rivals = [r for u, r in strong[1:] if r.steps == rel.steps]
+            return t, float(sims[self.types.index(t)]), rel, not rivals
+        order = np.argsort(-sims)
+        k = int(order[0])
+        sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0
+        if sim < ASK_SIMILARITY or sim - second < MARGIN:
+            return None
+        rel = relations.get(self.types[k])
+        return self.types[k], sim, rel, sim >= MAP_SIMILARITY and rel is None
+
+    def kin(self, noun: str, type_name: str) -> bool:
+        """Does WordNet make the noun another kind of the same thing as the type ("tricycle", bicycle)?"""
+        lexical = self.lexical
+        rel = lexical.relations(noun).get(type_name) if lexical is not None else None
+        return rel is not None and rel.kind == "kin"
+
     def mentions(self, text: str, mentions: Sequence[Mention], dictionary: Collection[str]) -> list[Mention]:
-        """Mentions for the nouns of ``text`` that are near a type (kind "near", with their similarity)."""
+        """Mentions for the nouns of ``text`` that stand for a type (kind "near", with their similarity)."""
         taken = {k for m in mentions for k in range(m.start, m.end)}
         cands = noun_candidates(text, taken, dictionary)
+        if not cands:
+            return []
         out = []
-        for (start, end, words), (t, sim, second) in zip(cands, self.nearest([c[2] for c in cands])):
-            if sim >= ASK_SIMILARITY and sim - second >= MARGIN:
-                out.append(Mention(t, start, end, words, "near", sim))
+        for (start, end, words), sims in zip(cands, self.similarities([c[2] for c in cands])):
+            found = self.match(words, sims)
+            if found is not None:
+                t, sim, rel, sure = found
+                out.append(Mention(t, start, end, words, "near", sim, rel.says(t) if rel else "", sure))
         return out
