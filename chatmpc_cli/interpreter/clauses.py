@@ -10,6 +10,7 @@ from .mentions import Mention, find_mentions
 from .text import PLACEHOLDER, _Token, _tokenize
 
 _HARD = re.compile(r"^[.!?;]+$")
+_CLITIC = re.compile(r"['\u2019]s$", re.IGNORECASE)
 _SOFT_PUNCT = {",", ":", "\u2014", "\u2013", "-", "--", "(", ")", "\""}
 _SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "however", "yet",
                 "meanwhile", "also", "plus", "because", "since", "otherwise", "instead"}
@@ -163,6 +164,8 @@ def _placeholder_text(
                     break
                 k = max(in_mention[j].end, j + 1)
             last_end = tokens[k - 1].end
+            if _CLITIC.search(tokens[k - 1].text):
+                parts.append("'s")        # "the stove's switched off": the verb stays
             continue
         parts.append(tok.text)
         last_end = tok.end

@@ -46,7 +46,8 @@ _CLOSER = {
 }
 _CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
-         "worried", "frightened", "dangerous", "risky", "fright", "fear"}
+         "worried", "frightened", "dangerous", "risky", "fright", "fear", "scares", "scare", "frightens",
+         "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary"}
 # what the type is like: only negation turns these around ("it isn't fragile")
 _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
@@ -57,7 +58,8 @@ _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable"
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless"}
 _FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill"}
-_WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky"}
+_WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
+          "frightens", "terrifies", "terrified", "unnerves", "alarms", "bothers", "panics", "scary"}
 _CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
             "touching", "bumping", "hitting", "scraping", "grazing", "knocking", "crashing", "rubbing", "tapping"}
 _CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "crashed", "rubbed", "tapped",
@@ -85,7 +87,15 @@ _PAST = {"went", "passed", "came", "got", "kept", "left", "made", "gave", "drove
 _MODALS = {"can", "could", "may", "might", "should", "would", "will", "need", "must", "shall", "have", "please",
            "prefer", "rather", "wish", "want", "i'd", "you'd", "we'd", "it'd"}
 _CARELESS = {"reckless", "careless", "sloppy", "casual", "relaxed"}     # +1: be less careful
-_NOT_OKAY = re.compile(r"\bnot (okay|ok|fine|alright|acceptable|allowed|good)\b")
+_NOT_OKAY = re.compile(r"\bnot (okay|ok|fine|alright|acceptable|allowed|good|necessary|needed|required|essential|"
+                       r"called for|wanted)\b")
+# after a negation these turn it back: "don't hesitate to get close" asks to get close
+_CANCELS = {"hesitate", "hesitating", "fail", "failing", "forget", "forgetting", "neglect", "neglecting"}
+# "too little room", "so small a gap": not enough of it, whatever else the clause says
+_SCANT = {"small", "little", "narrow", "tight", "short", "tiny", "thin", "slim", "meagre", "meager", "skimpy",
+          "scant", "minimal"}
+_SCANT_BEFORE = {"too", "so", "very", "way", "really", "pretty", "quite", "rather", "such", "awfully"}
+_ROOM = {"room", "space", "distance", "gap", "margin", "clearance", "berth", "buffer", "leeway", "spacing", "arc"}
 _THAN_NEEDED = {"necessary", "needed", "needs", "need", "required", "i'd", "you'd", "it"}
 _NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "our", "same", "next", "there's", "is"}
 _POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
@@ -93,7 +103,7 @@ _POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like"
 _QUESTION = {"how", "where", "what", "which", "who", "whose"}
 _CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
-            "was great", "was right")
+            "was great", "was right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
 
 
 @dataclass(frozen=True)
@@ -182,6 +192,7 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
         seg[k] in _EXCESS_NEXT and (_base(seg, k + 1) or seg[k + 1] in _MODIFIED) for k in range(len(seg) - 1)
     ) or any(seg[k] == "than" and seg[k + 1] in _THAN_NEEDED for k in range(len(seg) - 1))
     enough = "enough" in seg
+    scant = any(seg[k] in _SCANT_BEFORE and seg[k + 1] in _SCANT for k in range(len(seg) - 1))
     votes: list[tuple[int, str]] = []
     negation: int | None = None     # index of the pending negator
     last_flipped = -2
@@ -194,6 +205,11 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
         elif w == "not" and votes and _NOT_OKAY.match(" ".join(seg[k:k + 2])):
             votes = [(-s, v) for s, v in votes]     # "closer than that is not okay"
             k += 1
+        elif w in _CANCELS and negation is not None:
+            negation = None      # "don't hesitate to", "never fail to"
+        elif scant and w in _ROOM:
+            votes.append((-1, w))
+            negation = None
         elif w in _NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None else +1, w))
