@@ -45,7 +45,7 @@ HEAD_POWER = 0.5          # the head's probabilities are softened (its L2 fit is
 TOKEN_POWER = 1.0
 TOKEN_POWER_WITHOUT_CUE = 0.3     # clauses with no direction word: reasons, facts
 SENTENCE_POWER = 0.7
-TOKEN_POLARITY_WEIGHT = 0.9
+TOKEN_POLARITY_WEIGHT = 0.97     # where the token head and the rules disagree, the rules were right 11 times in 12
 
 
 def _cache_key(embedder: Embedder, examples: list[tuple[str, str]]) -> str:

@@ -53,7 +53,7 @@ _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
           "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
           "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
-          "antique", "irreplaceable"}
+          "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured"}
 _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless"}
@@ -67,7 +67,19 @@ _CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "cr
 _DISPOSE = {"throw", "throwing", "thrown", "threw", "put", "putting", "give", "giving", "given", "gave", "tidy",
             "tidied", "packed", "pack", "stored", "store", "took", "take", "taken", "fade", "fades", "wear", "worn"}
 _NEAR_MISS = {"almost", "nearly", "practically", "barely", "narrowly"}
-_LOCATIVE = {"near", "nearby"}   # "nervous near it": a place, when another word gives the direction
+_LOCATIVE = {"near", "nearby"}
+# what state a thing is in, said after "is" / "'s" (and words such as "switched", "now"): "the stove's off"
+_STATE = {"off": +1, "cold": +1, "cool": +1, "empty": +1, "parked": +1, "locked": +1, "stopped": +1, "idle": +1,
+          "unplugged": +1, "strapped": +1, "secured": +1, "chained": +1, "tethered": +1, "fenced": +1,
+          "caged": +1, "fastened": +1, "buckled": +1, "stable": +1, "steady": +1,
+          "on": -1, "running": -1, "moving": -1, "leaking": -1, "loose": -1, "wet": -1, "slippery": -1,
+          "spinning": -1, "lit": -1, "boiling": -1, "overflowing": -1, "unsteady": -1, "live": -1, "charged": -1}
+_COPULA = {"is", "are", "was", "were", "be", "been", "stays", "remains", "looks", "seems", "it's", "that's"}
+_STATE_BETWEEN = {"switched", "turned", "completely", "fully", "still", "already", "now", "all", "stone", "very",
+                  "totally", "safely", "securely", "firmly", "properly", "powered", "shut", "really", "quite"}
+_PREDICATE_END = {"", ",", ";", ".", "!", "?", "and", "now", "again", "still", "so", "but", "right", "today",
+                  "anyway", "too", "at", "for", "in", "into", "to", "up", "down", "tight", "there"}
+_NEAR_MISS_PAST = {"avoided", "missed", "dodged", "escaped", "cleared"}   # "nervous near it": a place, when another word gives the direction
 
 _NEGATORS = {"not", "never", "no", "nor", "without", "nowhere", "nothing", "neither", "cannot", "stop", "quit",
              "stopping", "avoid", "avoiding", "refrain"}
@@ -119,9 +131,22 @@ def _words(text: str) -> list[str]:
     return _WORD.findall(text)
 
 
+def _state(words: list[str], k: int) -> int:
+    """The sign of a state word said of the type ("is switched off" +1, "is running" -1), else 0."""
+    w = words[k]
+    if w not in _STATE or (w in ("on", "off") and (words[k + 1] if k + 1 < len(words) else "") not in _PREDICATE_END):
+        return 0
+    j = k - 1
+    while j >= 0 and words[j] in _STATE_BETWEEN | {"not"}:
+        j -= 1
+    return _STATE[w] if j >= 0 and (words[j] in _COPULA or words[j].endswith("'s")) else 0
+
+
 def _base(words: list[str], k: int) -> int:
     """The direction of words[k] on its own (0 for none)."""
     w = words[k]
+    if w in _STATE:
+        return _state(words, k)
     nxt = words[k + 1] if k + 1 < len(words) else ""
     if w == "far" and nxt in ("too", "more", "less", "better", "worse"):
         return 0
@@ -212,7 +237,7 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
             negation = None
         elif w in _NEGATORS:
             if w in ("avoid", "avoiding"):
-                votes.append((-1 if negation is None else +1, w))
+                votes.append((-1 if negation is None and not excess else +1, w))
                 if negation is not None:
                     negation = None
                     k += 1
@@ -220,6 +245,9 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
             negation = k
         elif w in _CONTACT_PAST and k > 0 and seg[k - 1] in _NEAR_MISS | {"you", "it", "robot", "almost"}:
             votes.append((-1 if negation is None else +1, w))
+            negation = None
+        elif w in _NEAR_MISS_PAST and k > 0 and seg[k - 1] in _NEAR_MISS | {"just"}:
+            votes.append((-1, f"{seg[k - 1]} {w}"))      # "you barely avoided it"
             negation = None
         elif w in ("close", "near") and k + 2 < len(seg) and seg[k + 1] == "to" and seg[k + 2] in _CONTACT:
             votes.append((-1, f"{w} to {seg[k + 2]}"))
