@@ -161,6 +161,16 @@ def test_an_unsure_reading_carries_a_question_and_alternatives(room):
     assert "unsure" in intent.note
 
 
+@pytest.mark.slow
+def test_a_noun_clearly_nearest_one_type_is_sure_where_wordnet_cannot_judge(paper):
+    # WordNet knows 'shelving unit' only by its last word, so it cannot say what 'shelves' is to it;
+    # the embedding puts 'shelves' far nearer it than any other type here: read so without asking
+    env = load_environment(INTENTS / "envs" / "dev2_warehouse.yaml")
+    intent = paper.with_types(env.types, env.aliases).extract("Give the shelves a wider gap.")
+    assert intent.marker == {t: -1 if t == "shelving unit" else 0 for t in env.types}, intent.note
+    assert intent.question is None
+
+
 def session(room, **kw):
     return Session(ROOM, interpreter=room, draw=False, **kw)
 

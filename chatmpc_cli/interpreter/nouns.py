@@ -16,9 +16,11 @@ type are compared with the types in two ways:
 A noun WordNet relates to a type and at least ``FLOOR_SIMILARITY`` from it is
 read as that type, sure.  Without such a relation the similarity alone
 decides, and it is trusted less: at least ``MAP_SIMILARITY`` (and clearly
-nearer that type than any other) is sure, ``ASK_SIMILARITY`` and more is read
-so but asked about; kin are never sure.  A noun farther from every type is no
-obstacle here ("piano").
+nearer that type than any other) is sure, and so is ``ASK_SIMILARITY`` and more
+``CLEAR_MARGIN`` nearer it than any other where WordNet cannot judge (it knows
+one of the words only by its last word, or not at all: "drip pole", "shelving
+unit"); otherwise it is read so but asked about; kin are never sure.  A noun
+farther from every type is no obstacle here ("piano").
 
 Only words where an obstacle would stand are looked at: after an article, a
 possessive or a preposition ("from the couch", "my bike"), never a word of the
@@ -39,6 +41,7 @@ from .text import _tokenize
 MAP_SIMILARITY = 0.75
 ASK_SIMILARITY = 0.62
 MARGIN = 0.12             # over the second-nearest type
+CLEAR_MARGIN = 0.35       # where WordNet cannot judge, this far nearer one type than any other is sure
 FLOOR_SIMILARITY = 0.3    # a WordNet relation is trusted down to this similarity
 BROADER_LIMIT = 100       # a broader word stands for one type only if this few meanings lie below it
 KIN_LIMIT = 250           # kin: two kinds of one thing this specific
@@ -119,6 +122,10 @@ class Lexical:
             self._type_ancestors[type_name] = (
                 {o: k + extra for o, k in self.wordnet.ancestors(meanings[0], STEPS).items()} if meanings else None)
         return self._type_ancestors[type_name]
+
+    def judges(self, noun: str, type_name: str) -> bool:
+        """Does WordNet know both words whole (not only by their last word)?"""
+        return all(found and not extra for found, extra in (self._meanings(noun, False), self._meanings(type_name, True)))
 
     def relations(self, noun: str) -> dict[str, Relation]:
         """The closest relation of the noun to each type WordNet relates it to."""
@@ -226,8 +233,9 @@ class NounMatcher:
         sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0
         if sim < ASK_SIMILARITY or sim - second < MARGIN:
             return None
-        rel = relations.get(self.types[k])
-        return self.types[k], sim, rel, sim >= MAP_SIMILARITY and rel is None
+        t, rel = self.types[k], relations.get(self.types[k])
+        clear = sim - second >= CLEAR_MARGIN and (self.lexical is None or not self.lexical.judges(noun, t))
+        return t, sim, rel, rel is None and (sim >= MAP_SIMILARITY or clear)
 
     def kin(self, noun: str, type_name: str) -> bool:
         """Does WordNet make the noun another kind of the same thing as the type ("tricycle", bicycle)?"""
