@@ -8,6 +8,8 @@ whose message names the file and the field.
 from __future__ import annotations
 
 import math
+import re
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -15,6 +17,7 @@ from typing import Any, Mapping
 import numpy as np
 import yaml
 
+from .files import NotRegularFile, read_input, reason
 from .resources import data_path
 from .theta import gamma_problem
 
@@ -78,6 +81,23 @@ class Environment:
 
 DEFAULT_GAMMA = 0.4
 DEFAULT_UPDATE_CONSTANT = 2.0
+
+# What an environment may ask, so that the work stays bounded (a horizon of
+# 100,000 would ask for hundreds of GiB) and the numbers stay where the solver
+# and the pictures behave.  Each limit is named in the error that enforces it.
+MAX_FILE_BYTES = 1 << 20
+MAX_OBSTACLES = 200
+MAX_NAME_CHARS = 64                  # a type name or the environment's name
+MIN_HORIZON, MAX_HORIZON = 2, 100    # one step: the terminal weight keeps the robot from ever starting
+MAX_BARRIER_ROWS = 2000              # obstacles x horizon: the largest subproblem
+MAX_STEPS = 1000
+MAX_COORDINATE = 1000.0              # |position|, goal, margin, goal tolerance [m]
+MAX_SPEED = 100.0                    # |start velocity| [m/s]
+DT_RANGE = (1e-3, 10.0)              # [s]
+MAX_U = 1000.0                       # u_max [m/s^2]
+WEIGHT_RANGE = (0.0, 1e6)            # Q, P; R in [MIN_INPUT_WEIGHT, 1e6]
+MIN_INPUT_WEIGHT = 1e-6
+MAX_UPDATE_CONSTANT = 100.0
 _TOP_KEYS = {"name", "start", "goal", "obstacles", "controller", "personalization"}
 _REQUIRED = ("start", "goal", "obstacles")
 _OBSTACLE_KEYS = {"type", "position", "margin"}
@@ -94,14 +114,19 @@ def resolve_environment(name_or_path: str | Path) -> Path:
     """Map ``A`` to the shipped ``environments/A.yaml``; anything else is a path."""
     text = str(name_or_path)
     shipped = shipped_environments()
-    if text in shipped and not Path(text).exists():
-        return shipped[text]
-    path = Path(text).expanduser()
-    if not path.exists():
-        names = ", ".join(shipped) or "none"
-        raise ConfigError(f"{text}: no such environment file (shipped environments: {names})")
-    if path.is_dir():
-        raise ConfigError(f"{text}: is a folder, not an environment file")
+    try:
+        if text in shipped and not Path(text).exists():
+            return shipped[text]
+        path = Path(text).expanduser()
+        if not path.exists():
+            names = ", ".join(shipped) or "none"
+            raise ConfigError(f"{text}: no such environment file (shipped environments: {names})")
+        if path.is_dir():
+            raise ConfigError(f"{text}: is a folder, not an environment file")
+    except (OSError, ValueError) as exc:
+        if isinstance(exc, ConfigError):
+            raise
+        raise ConfigError(f"{text}: cannot be used as an environment file ({reason(exc) if isinstance(exc, OSError) else exc})") from None
     return path
 
 
@@ -109,19 +134,57 @@ def load_environment(name_or_path: str | Path) -> Environment:
     """Read and validate an environment file; raise ConfigError naming file and field."""
     path = resolve_environment(name_or_path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_input(path, MAX_FILE_BYTES, "an environment file").decode("utf-8-sig")
     except UnicodeDecodeError:
         raise ConfigError(f"{path}: not a UTF-8 text file") from None
+    except NotRegularFile as exc:
+        raise ConfigError(str(exc)) from None
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        raise ConfigError(f"{path}: cannot be read ({reason(exc)})") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or "invalid syntax"
         raise ConfigError(f"{path}: malformed YAML{where}: {problem}") from None
+    except RecursionError:
+        raise ConfigError(f"{path}: nested too deeply to be an environment file") from None
     return parse_environment(data, source=str(path), default_name=path.stem)
+
+
+class _Loader(yaml.SafeLoader):
+    """YAML as PyYAML's safe loader reads it, and also: a key given twice in one
+    mapping is an error; ``1e308`` (an exponent without a dot, a float in YAML 1.2,
+    text in YAML 1.1) is a number; an integer of more than 30 digits is refused
+    while it is read."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            first: dict = {}
+            for key_node, _ in node.value:
+                if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node)
+                if key in first:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {key!r:.40} (first at line {first[key] + 1})",
+                        key_node.start_mark)
+                first[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep)
+
+    def construct_yaml_int(self, node):
+        digits = sum(c.isdigit() for c in str(node.value))
+        if digits > 4000:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"a whole number of {digits} digits is too long to read", node.start_mark)
+        return super().construct_yaml_int(node)
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float", re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."))
 
 
 def parse_environment(data: Any, source: str = "<memory>", default_name: str = "env") -> Environment:
@@ -134,26 +197,31 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
     name = data.get("name", default_name)
     if not isinstance(name, (str, int, float)) or isinstance(name, bool) or not str(name).strip():
         v.fail("name", "must be a non-empty string")
-    start = v.vector("start", data["start"], 4)
-    goal = v.vector("goal", data["goal"], 2)
+    name = v.word("name", str(name), "a non-empty string")
+    start = v.vector("start", data["start"], 4, (MAX_COORDINATE,) * 2 + (MAX_SPEED,) * 2)
+    goal = v.vector("goal", data["goal"], 2, MAX_COORDINATE)
 
     raw_obstacles = data["obstacles"]
     if not isinstance(raw_obstacles, list) or not raw_obstacles:
         v.fail("obstacles", f"must be a non-empty list of obstacles; got {_kind(raw_obstacles)}")
+    if len(raw_obstacles) > MAX_OBSTACLES:
+        v.fail("obstacles", f"at most {MAX_OBSTACLES} obstacles; got {len(raw_obstacles)}")
     obstacles = []
     for j, raw in enumerate(raw_obstacles):
         where = f"obstacles[{j}]"
         if not isinstance(raw, dict):
             v.fail(where, f"must be a mapping with keys type, position, margin; got {_kind(raw)}")
         v.keys(where, raw, _OBSTACLE_KEYS, ("type", "position"))
-        otype = raw["type"]
-        if not isinstance(otype, str) or not otype.strip():
-            v.fail(f"{where}.type", f"must be a non-empty word such as vase or toy; got {_kind(otype)}")
-        position = v.vector(f"{where}.position", raw["position"], 2)
-        margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True)
-        obstacles.append(Obstacle(" ".join(otype.split()), (position[0], position[1]), margin))
+        otype = v.word(f"{where}.type", raw["type"], "a non-empty word such as vase or toy")
+        position = v.vector(f"{where}.position", raw["position"], 2, MAX_COORDINATE)
+        margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True, limit=MAX_COORDINATE)
+        obstacles.append(Obstacle(otype, (position[0], position[1]), margin))
 
     controller = _controller(v, data.get("controller"))
+    rows = len(obstacles) * controller.horizon
+    if rows > MAX_BARRIER_ROWS:
+        v.fail("controller.horizon", f"{len(obstacles)} obstacles x horizon {controller.horizon} = {rows} "
+               f"barrier rows; at most {MAX_BARRIER_ROWS} (fewer obstacles or a shorter horizon)")
     types = tuple(dict.fromkeys(o.type for o in obstacles))
     gamma0, update_constant = _personalization(v, data.get("personalization"), types)
 
@@ -167,7 +235,7 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
                 f"margin {obstacle.margin:g})",
             )
     return Environment(
-        name=str(name).strip(),
+        name=name,
         start=tuple(start),
         goal=tuple(goal),
         obstacles=tuple(obstacles),
@@ -191,17 +259,33 @@ def _controller(v: "_Validator", raw: Any) -> ControllerConfig:
         if key not in raw:
             values[key] = default
         elif key in ("Q", "R", "P"):
-            vec = v.vector(where, raw[key], len(default))
+            vec = v.vector(where, raw[key], len(default), WEIGHT_RANGE[1])
             if any(x < 0 for x in vec):
                 v.fail(where, "weights must be non-negative")
-            if key == "R" and any(x <= 0 for x in vec):
-                v.fail(where, "input weights must be positive")
+            if key == "R" and any(x < MIN_INPUT_WEIGHT for x in vec):
+                v.fail(where, f"input weights must be at least {MIN_INPUT_WEIGHT:g}")
             values[key] = tuple(vec)
-        elif key in ("horizon", "max_steps"):
-            values[key] = v.integer(where, raw[key], minimum=1)
         else:
-            values[key] = v.number(where, raw[key], positive=True)
+            values[key] = _setting(v, key, raw[key])
     return ControllerConfig(**values)
+
+
+def _setting(v: "_Validator", key: str, value: Any):
+    where = f"controller.{key}"
+    if key == "horizon":
+        if v.integer(where, value, 1, MAX_HORIZON) < MIN_HORIZON:
+            v.fail(where, f"must be at least {MIN_HORIZON}: with a horizon of one step the terminal "
+                          "weight on velocity keeps the robot from accelerating and it never reaches the goal")
+        return int(value)
+    if key == "max_steps":
+        return v.integer(where, value, 1, MAX_STEPS)
+    if key == "dt":
+        dt = v.number(where, value, positive=True, limit=DT_RANGE[1])
+        if dt < DT_RANGE[0]:
+            v.fail(where, f"must be at least {DT_RANGE[0]:g} s; got {dt:g}")
+        return dt
+    limit = MAX_U if key == "u_max" else MAX_COORDINATE
+    return v.number(where, value, positive=True, limit=limit)
 
 
 def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
@@ -232,7 +316,7 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         return g
 
     def d_check(where, value):
-        d = v.number(where, value, positive=True)
+        d = v.number(where, value, positive=True, limit=MAX_UPDATE_CONSTANT)
         if d <= 1:
             v.fail(where, f"the update constant d must be above 1 (gamma is multiplied or divided by it); got {d:g}")
         return d
@@ -262,44 +346,72 @@ class _Validator:
             if key not in data:
                 self.fail(f"{where}.{key}" if where else key, "is missing")
 
-    def number(self, where: str, value: Any, positive: bool = False) -> float:
+    def number(self, where: str, value: Any, positive: bool = False, limit: float | None = None) -> float:
+        """A finite number (of magnitude at most ``limit``), compared before it is
+        turned into a float, so that a huge integer is an error, not an overflow."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.fail(where, f"must be a number; got {_kind(value)}")
-        value = float(value)
-        if not math.isfinite(value):
-            self.fail(where, f"must be finite; got {value}")
+        if isinstance(value, float) and not math.isfinite(value):
+            self.fail(where, f"must be a finite number; got {value}")
         if positive and value <= 0:
-            self.fail(where, f"must be positive; got {value:g}")
-        return value
+            self.fail(where, f"must be positive; got {_kind(value)}")
+        if limit is not None and abs(value) > limit:
+            bound = f"at most {limit:g}" if positive else f"between {-limit:g} and {limit:g}"
+            self.fail(where, f"must be {bound}; got {_kind(value)}")
+        if abs(value) > 1e300:
+            self.fail(where, f"is too large; got {_kind(value)}")
+        return float(value)
 
-    def integer(self, where: str, value: Any, minimum: int) -> int:
+    def integer(self, where: str, value: Any, minimum: int, maximum: int) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
             if isinstance(value, float) and value.is_integer():
                 value = int(value)
             else:
                 self.fail(where, f"must be a whole number; got {_kind(value)}")
         if value < minimum:
-            self.fail(where, f"must be at least {minimum}; got {value}")
+            self.fail(where, f"must be at least {minimum}; got {_kind(value)}")
+        if value > maximum:
+            self.fail(where, f"must be at most {maximum}; got {_kind(value)}")
         return value
 
-    def vector(self, where: str, value: Any, length: int) -> list[float]:
+    def vector(self, where: str, value: Any, length: int, limits=None) -> list[float]:
         if not isinstance(value, (list, tuple)):
             self.fail(where, f"must be a list of {length} numbers; got {_kind(value)}")
         if len(value) != length:
             self.fail(where, f"must have {length} numbers; got {len(value)}")
-        return [self.number(f"{where}[{i}]", x) for i, x in enumerate(value)]
+        if not isinstance(limits, (list, tuple)):
+            limits = [limits] * length
+        return [self.number(f"{where}[{i}]", x, limit=lim) for i, (x, lim) in enumerate(zip(value, limits))]
+
+    def word(self, where: str, value: Any, what: str) -> str:
+        """A name (an obstacle type, the environment's name): text of at most
+        MAX_NAME_CHARS characters without control characters, spaces collapsed."""
+        if not isinstance(value, str) or not value.strip():
+            self.fail(where, f"must be {what}; got {_kind(value)}")
+        text = " ".join(value.split())
+        if len(text) > MAX_NAME_CHARS:
+            self.fail(where, f"must be at most {MAX_NAME_CHARS} characters; got {len(text)}")
+        for i, ch in enumerate(text):
+            if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Zl", "Zp"):
+                self.fail(where, f"must not hold control characters; got U+{ord(ch):04X} at position {i + 1}")
+        return text
 
 
-def _kind(value: Any) -> str:
+def _kind(value: Any, limit: int = 30) -> str:
     if value is None:
         return "nothing"
     if isinstance(value, bool):
         return f"{value!r} (a boolean)"
+    if isinstance(value, int) and abs(value) >= 10**15:
+        return f"a whole number of {len(str(abs(value)))} digits"
+    if isinstance(value, (int, float)):
+        return f"{value:g}" if isinstance(value, float) else str(value)
     if isinstance(value, str):
-        shown = value if len(value) <= 30 else value[:27] + "..."
+        shown = value if len(value) <= limit else value[: limit - 3] + "..."
         return f"{shown!r} (text)"
     if isinstance(value, (list, tuple)):
         return f"a list of {len(value)}"
     if isinstance(value, dict):
         return "a mapping"
-    return repr(value)
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."

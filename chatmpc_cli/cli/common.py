@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-import json
+import sys
 from pathlib import Path
 from typing import List, NoReturn
 
 import typer
 from rich.console import Console
+
+from ..terminal import shown
 
 console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
@@ -21,9 +23,61 @@ class UsageError(Exception):
     """Bad input from the user; reported as one line, exit status 2."""
 
 
+MAX_ERROR = 2000
+
+
 def fail(message: str, code: int = 2) -> NoReturn:
-    err_console.print(f"[bold red]error:[/] {message}", soft_wrap=True)
+    """Print one line, ``error: message`` (made inert: it often holds a path or a
+    type name from the user), and exit with ``code``."""
+    err_console.print(f"[bold red]error:[/] {shown(message, MAX_ERROR)}", soft_wrap=True)
     raise typer.Exit(code)
+
+
+# ------------------------------------------------------- options checked before work
+
+def check_out_folder(option: str, path: Path) -> Path:
+    """Exit with a one-line error unless files can be written in folder ``path``;
+    clear the temporary files a killed run left there."""
+    from ..files import clean_stale_temps
+    from ..paths import folder_problem
+
+    problem = folder_problem(path)
+    if problem:
+        fail(f"{option} {path}: {problem}")
+    clean_stale_temps(Path(path))
+    return Path(path)
+
+
+def check_out_file(option: str, path: Path | None, streams: bool = True) -> Path | None:
+    """Exit with a one-line error unless ``path`` can be written (``-``, standard
+    output, is fine; so, with ``streams``, are /dev/null and FIFOs)."""
+    from ..files import clean_stale_temps
+    from ..paths import STDOUT, file_problem
+
+    if path is None or (streams and str(path) == STDOUT):
+        return path
+    problem = file_problem(path, streams=streams)
+    if problem:
+        fail(f"{option} {path}: {problem}")
+    clean_stale_temps(Path(path).resolve().parent)
+    return Path(path)
+
+
+def write_failed(what: str, path: Path, exc: OSError) -> str:
+    """The words for an output that could not be written after the work was done."""
+    from ..files import reason
+
+    return f"{what} {path} not written ({reason(exc)})"
+
+
+def to_stdout(path: Path | None) -> bool:
+    """Is ``--json -`` asking for the record on standard output?"""
+    return path is not None and str(path) == "-"
+
+
+def report_console(json_path: Path | None) -> Console:
+    """Where the summary goes: standard error when the record has standard output."""
+    return err_console if to_stdout(json_path) else console
 
 
 def parse_gamma_options(values: List[str] | None) -> dict[str, float]:
@@ -50,9 +104,16 @@ def load_env(name: str):
 
 
 def write_json(path: Path, payload: dict) -> None:
-    from ..files import write_atomic
+    """The record as standard JSON: to standard output for ``-``, written through a
+    character device or FIFO, or atomically to a file."""
+    from ..files import json_text, write_atomic
 
-    write_atomic(Path(path), json.dumps(payload, indent=1) + "\n")
+    text = json_text(payload) + "\n"
+    if to_stdout(path):
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    else:
+        write_atomic(Path(path), text, streams=True)
 
 
 def run_with_progress(env, gamma, controller=None, label: str = "Trial"):
@@ -70,7 +131,7 @@ def run_with_progress(env, gamma, controller=None, label: str = "Trial"):
         console=err_console,
         transient=True,
     ) as progress:
-        task = progress.add_task(f"{label} in {env.name}", total=env.controller.max_steps)
+        task = progress.add_task(f"{shown(label)} in {shown(env.name)}", total=env.controller.max_steps)
         return run_episode(
             env, gamma, controller=controller, progress=lambda k, total: progress.update(task, completed=k)
         )
@@ -84,12 +145,12 @@ def summary_table(env, episode, title: str = "Episode"):
     table.add_column(style="bold")
     table.add_column()
     reached = "[green]yes[/]" if episode.reached_goal else "[red]no[/] (stopped at max_steps)"
-    table.add_row("environment", f"{env.name}  ({env.source})")
+    table.add_row("environment", f"{shown(env.name)}  ({shown(env.source)})")
     table.add_row("goal reached", f"{reached} after {episode.steps} steps ({episode.steps * env.controller.dt:.1f} s)")
-    table.add_row("gamma", "  ".join(f"{t}={g:.4g}" for t, g in episode.gamma.items()))
+    table.add_row("gamma", "  ".join(f"{shown(t)}={g:.4g}" for t, g in episode.gamma.items()))
     for o, c in zip(env.obstacles, episode.min_clearance):
         table.add_row(
-            f"min clearance {o.type}",
+            f"min clearance {shown(o.type)}",
             f"{c:.3f} m   (at {o.position[0]:g}, {o.position[1]:g})",
         )
     v = episode.barrier_violations
@@ -102,8 +163,6 @@ def summary_table(env, episode, title: str = "Episode"):
             f"SCP iterations median {int(np.median(episode.iterations))}",
         )
     return table
-
-
 
 
 def trial_runner(env, gamma, controller, label):

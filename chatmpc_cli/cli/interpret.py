@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from typing import List, Optional
 
@@ -24,10 +23,11 @@ def interpret(
 
     Theta starts at the environment's gamma0 and is carried from one prompt to the next.
     """
-    from rich.markup import escape
     from rich.table import Table
 
-    from ..interpreter import MODES, Interpreter, ModelError, PromptError
+    from ..files import iter_lines, json_text
+    from ..interpreter import MAX_PROMPT_CHARS, MODES, Interpreter, ModelError, PromptError
+    from ..terminal import shown
 
     environment = load_env(env)
     if update not in MODES:
@@ -43,10 +43,12 @@ def interpret(
             for k, item in enumerate(text, 1):
                 yield f"prompt {k}", item, None
             return
-        for k, raw in enumerate(sys.stdin.buffer, 1):
-            raw = raw.rstrip(b"\r\n")
+        for k, raw in enumerate(iter_lines(sys.stdin.buffer), 1):
+            if raw is None:
+                yield f"line {k}", None, f"the prompt is too long (at most {MAX_PROMPT_CHARS} characters)"
+                continue
             try:
-                line = raw.decode("utf-8")
+                line = raw.decode("utf-8-sig" if k == 1 else "utf-8")
             except UnicodeDecodeError as exc:
                 yield f"line {k}", None, f"not valid UTF-8 (byte {exc.start + 1})"
                 continue
@@ -65,14 +67,14 @@ def interpret(
                 problem = str(exc)
         if problem is not None:
             failed += 1
-            err_console.print(f"[bold red]error:[/] {where}: {problem}", soft_wrap=True, markup=True)
+            err_console.print(f"[bold red]error:[/] {where}: {shown(problem, 2000)}", soft_wrap=True)
             continue
         theta = dict(result.gamma_after)
         if as_json:
-            sys.stdout.write(json.dumps(result.as_dict(), ensure_ascii=False) + "\n")
+            sys.stdout.write(json_text(result.as_dict(), indent=None) + "\n")
             sys.stdout.flush()
             continue
-        console.print(f"[bold]> {escape(result.prompt)}[/]", soft_wrap=True)
+        console.print(f"[bold]> {shown(result.prompt, None)}[/]", soft_wrap=True)
         table = Table(show_edge=False, box=None, padding=(0, 2))
         table.add_column("type")
         table.add_column("marker", justify="right")
@@ -80,10 +82,10 @@ def interpret(
         table.add_column("gamma after", justify="right")
         for t in environment.types:
             s = result.marker[t]
-            shown = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
-            table.add_row(t, shown, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
+            sign = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
+            table.add_row(shown(t), sign, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
         console.print(table, markup=True)
-        console.print(f"  [dim]{escape(result.note)}[/]", soft_wrap=True)
+        console.print(f"  [dim]{shown(result.note, None)}[/]", soft_wrap=True)
     if failed:
         raise typer.Exit(1)
 
