@@ -146,6 +146,13 @@ class Chat:
 
     def trial(self) -> None:
         self.show_trial(self.session.run_trial())
+        self.show_warnings()
+
+    def show_warnings(self) -> None:
+        """Say once what the session could not write (a profile save, pictures)."""
+        for warning in self.session.warnings:
+            self.console.print(f"[yellow]note:[/] {escape(warning)}", soft_wrap=True)
+        self.session.warnings.clear()
 
     def after_change(self, change: Change, always: bool = False) -> None:
         types = self.session.env.types
@@ -259,9 +266,12 @@ class Chat:
             self.problem("empty prompt: type a sentence about an obstacle, or /help")
             return True
         if text.startswith("/"):
-            return self.command(text)
-        self.sentence(text)
-        return True
+            going_on = self.command(text)
+        else:
+            self.sentence(text)
+            going_on = True
+        self.show_warnings()
+        return going_on
 
     def run(self, lines) -> str:
         """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended."""

@@ -1,4 +1,10 @@
-"""The profile: theta, its start values and its history, kept as JSON between sessions."""
+"""The profile: theta, its start values and its history, kept as JSON between sessions.
+
+One profile has one writer at a time: a session holds :class:`ProfileLock`, an
+advisory lock (``flock``) on a file beside the profile, which the system
+releases when the process ends however it ends, so a second session on the
+same profile is refused with a message naming the first.
+"""
 
 from __future__ import annotations
 
@@ -8,10 +14,11 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
 
-from .files import write_atomic
+from .files import NotRegularFile, json_text, read_input, reason, write_atomic
 from .history import HistoryEntry, HistoryError, now
 
 PROFILE_FORMAT = 1
+MAX_PROFILE_BYTES = 64 << 20
 
 
 class ProfileError(ValueError):
@@ -51,11 +58,12 @@ def read_profile(path: Path) -> Profile:
     """Read and check a profile; raise ProfileError with a one-line reason."""
     path = Path(path)
     try:
-        raw = path.read_bytes()
-    except IsADirectoryError:
-        raise ProfileError(f"profile {path} is a folder, not a file", "refuse") from None
+        raw = read_input(path, MAX_PROFILE_BYTES, "a profile")
+    except NotRegularFile as exc:
+        what = "is a folder, not a file" if os.path.isdir(path) else exc.strerror
+        raise ProfileError(f"profile {path} {what}", "refuse") from None
     except OSError as exc:
-        raise ProfileError(f"profile {path} cannot be read ({exc.strerror or exc})", "refuse") from None
+        raise ProfileError(f"profile {path} cannot be read ({reason(exc)})", "refuse") from None
     try:
         data = json.loads(raw.decode("utf-8-sig"))
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
@@ -63,6 +71,8 @@ def read_profile(path: Path) -> Profile:
         raise ProfileError(f"profile {path} is not valid JSON{where}", "backup") from None
     except RecursionError:
         raise ProfileError(f"profile {path} is nested too deeply to be a ChatMPC profile", "backup") from None
+    except ValueError:          # a whole number of thousands of digits
+        raise ProfileError(f"profile {path} holds a number too long to read", "backup") from None
     if not isinstance(data, dict):
         raise ProfileError(f"profile {path} is not a ChatMPC profile (not a JSON object)", "backup")
     version = data.get("format")
@@ -102,13 +112,14 @@ def read_profile(path: Path) -> Profile:
 
 
 def write_profile(path: Path, profile: Profile) -> Path:
-    """Write the profile atomically and durably."""
-    return write_atomic(Path(path), json.dumps(profile.to_dict(), indent=1, ensure_ascii=False) + "\n")
+    """Write the profile atomically and durably (through a symlink to its target)."""
+    return write_atomic(Path(path), json_text(profile.to_dict()) + "\n")
 
 
 def backup_profile(path: Path) -> Path:
-    """Move a profile aside as ``<name>.bak-<timestamp>``; return the new path."""
-    path = Path(path)
+    """Move a profile aside as ``<name>.bak-<timestamp>``; return the new path.
+    For a symlink, its target is moved (the link then names the fresh profile)."""
+    path = Path(os.path.realpath(path))
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     target = path.with_name(f"{path.name}.bak-{stamp}")
     n = 1
@@ -117,3 +128,71 @@ def backup_profile(path: Path) -> Path:
         target = path.with_name(f"{path.name}.bak-{stamp}-{n}")
     os.replace(path, target)
     return target
+
+
+class ProfileLock:
+    """One writer per profile: an advisory lock on ``.<name>.lock`` beside the
+    profile's target (a symlinked profile shares its target's lock).
+
+    ``acquire`` raises ProfileError (action ``refuse``) naming the process that
+    holds it.  The lock file holds that process's id and command, and is
+    removed on release; the system drops the lock itself when the process
+    ends, also on ``kill -9``, so a lock never outlives its session.
+    """
+
+    def __init__(self, profile: Path, holder: str = "chatmpc"):
+        target = Path(os.path.realpath(profile))
+        self.profile = Path(profile)
+        self.path = target.with_name(f".{target.name}.lock")
+        self.holder = holder
+        self._fd: int | None = None
+
+    def acquire(self) -> "ProfileLock":
+        import fcntl
+
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        for _ in range(10):     # the file may be removed by its last holder between open and lock
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                other = os.read(fd, 200).decode("utf-8", "replace").split("\n")
+                os.close(fd)
+                who = f"{other[1]} (pid {other[0]})" if len(other) > 1 and other[0].isdigit() else "another process"
+                raise ProfileError(f"profile {self.profile} is in use by {who}; leave that session first, "
+                                   "or use another --profile", "refuse") from None
+            except OSError:
+                os.close(fd)
+                raise
+            if _same_file(fd, self.path):
+                os.ftruncate(fd, 0)
+                os.write(fd, f"{os.getpid()}\n{self.holder}\n".encode())
+                self._fd = fd
+                return self
+            os.close(fd)
+        raise ProfileError(f"profile {self.profile}: its lock {self.path} keeps changing", "refuse")
+
+    def release(self) -> None:
+        fd, self._fd = self._fd, None
+        if fd is None:
+            return
+        try:
+            if _same_file(fd, self.path):
+                os.unlink(self.path)
+        except OSError:
+            pass
+        os.close(fd)
+
+    def __enter__(self) -> "ProfileLock":
+        return self.acquire()
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+
+def _same_file(fd: int, path: Path) -> bool:
+    try:
+        a, b = os.fstat(fd), os.stat(path, follow_symlinks=False)
+    except OSError:
+        return False
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
+from .files import reason
 from .history import HistoryEntry, now
 from .pictures import PictureWorker, _usable_cpus, draw_trials, picture_paths
 from .profile import Profile, ProfileError, backup_profile, read_profile, write_profile
@@ -106,6 +107,8 @@ class Session:
         self._interpreters: dict[tuple[str, ...], object] = {}
         self._base_interpreter = interpreter
         self._pending: int | None = None   # history entry waiting for its trial
+        self.unsaved: str | None = None     # why the last save of the profile failed
+        self.warnings: list[str] = []       # failed writes, for the front end to say once
         self._key = self._register(env)
 
         self.gamma0: dict[str, float] = {}
@@ -210,7 +213,7 @@ class Session:
         )
         self.history.append(entry)
         self._pending = len(self.history) - 1
-        self.save()
+        self._autosave()
         return Change(entry, tuple(notes))
 
     def interpret(self, prompt: str):
@@ -303,7 +306,10 @@ class Session:
         trials.append(trial)
         pictures: dict[str, str] = {}
         if draw if draw is not None else self.draw:
-            pictures = self.draw_pictures()
+            try:
+                pictures = self.draw_pictures()
+            except OSError as exc:
+                self.warnings.append(f"pictures not written ({reason(exc)}); the trial is kept")
         t2 = time.perf_counter()
         trial = Trial(trial.number, trial.environment, trial.gamma, trial.prompt, trial.marker, episode,
                       pictures, changed, note, {"episode": t1 - t0, "pictures": t2 - t1})
@@ -313,7 +319,7 @@ class Session:
         k = self._pending
         self.history[k] = self.history[k].with_trial(trial.summary(self.env))
         self._pending = None
-        self.save()
+        self._autosave()
         return trial
 
     def picture_paths(self, env: Environment | None = None) -> dict[str, Path]:
@@ -339,10 +345,26 @@ class Session:
         return Profile(dict(self.theta), dict(self.gamma0), tuple(self.history), self.created, self.env.name)
 
     def save(self) -> Path | None:
-        """Rewrite the profile atomically (no-op without a profile path)."""
+        """Rewrite the profile atomically (no-op without a profile path); raises OSError."""
         if self.profile_path is None:
             return None
-        return write_profile(self.profile_path, self.to_profile())
+        path = write_profile(self.profile_path, self.to_profile())
+        if self.unsaved:
+            self.warnings.append(f"profile {self.profile_path} saved again, with the changes not saved before")
+        self.unsaved = None
+        return path
+
+    def _autosave(self) -> None:
+        """Save after a change.  A failed save (disk full, no permission) leaves the
+        previous profile as it was and keeps the change here for the next save;
+        ``unsaved`` and ``warnings`` say so."""
+        try:
+            self.save()
+        except OSError as exc:
+            if self.unsaved is None:
+                self.warnings.append(f"profile {self.profile_path} not saved ({reason(exc)}); the change is kept "
+                                     "and saved with the next one")
+            self.unsaved = reason(exc)
 
 
 def open_session(env: Environment, profile: Path | None, **kwargs) -> tuple[Session, list[str]]:

@@ -177,5 +177,5 @@ def test_chat_with_an_output_folder_that_is_a_file(tmp_path):
     blocker = tmp_path / "out"
     blocker.write_text("a file")
     result = chatmpc("chat", "--env", "A", "--out", blocker, cwd=tmp_path, input="/quit\n")
-    assert result.returncode == 2 and "exists and is not a folder" in result.stderr
+    assert result.returncode == 2 and "exists and is a regular file, not a folder" in result.stderr
     assert blocker.read_text() == "a file"

@@ -120,4 +120,4 @@ def test_an_output_folder_that_is_a_file_is_refused_up_front(tmp_path):
     prompts = write(tmp_path, "p.txt", b"Separate from the vase.\n")
     blocker = write(tmp_path, "out", b"a file")
     result, text = invoke("replay", prompts, "--env", "A", "--out", blocker)
-    assert result.exit_code == 2 and "is not a folder" in text and blocker.read_bytes() == b"a file"
+    assert result.exit_code == 2 and "is a regular file, not a folder" in text and blocker.read_bytes() == b"a file"

@@ -256,9 +256,9 @@ def test_profile_writes_are_atomic(env_a, tmp_path, monkeypatch):
     json.loads(before)
 
     monkeypatch.setattr(files_module.os, "replace", lambda *a: (_ for _ in ()).throw(OSError(28, "No space")))
-    with pytest.raises(OSError):
-        s.set_gamma("toy", 0.5)
+    s.set_gamma("toy", 0.5)                      # a failed save keeps the session going (test_hostile_saves)
     monkeypatch.undo()
+    assert s.unsaved == "No space" and s.theta["toy"] == 0.5
     assert path.read_bytes() == before
     assert sorted(p.name for p in path.parent.iterdir()) == ["profile.json"]
 

@@ -8,8 +8,9 @@ from typing import Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, summary_table, \
-    trial_runner
+from ..files import reason
+from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, check_out_file, check_out_folder, console, err_console, fail, \
+    load_env, summary_table, trial_runner
 
 
 def chat(
@@ -24,40 +25,52 @@ def chat(
 
     Trial 1 runs with the current θ; then type sentences or /help for the commands.
     """
-    from rich.markup import escape
+    from ..profile import ProfileError, ProfileLock
 
+    environment = load_env(env)
+    check_out_folder("--out", out)
+    profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
+    check_out_file("--profile", profile_path, streams=False)
+    lock = ProfileLock(profile_path, "chatmpc chat")
+    try:
+        lock.acquire()
+    except ProfileError as exc:
+        fail(str(exc))
+    except OSError as exc:
+        fail(f"--profile {profile_path}: cannot be locked ({reason(exc)})")
+    try:
+        _chat(environment, profile_path, Path(out), model)
+    finally:
+        lock.release()
+
+
+def _chat(environment, profile_path: Path, out: Path, model) -> None:
     from ..chat import Chat, line_reader
     from ..interpreter import ModelError
     from ..profile import ProfileError
     from ..session import open_session
+    from ..terminal import shown
 
-    environment = load_env(env)
-    if Path(out).exists() and not Path(out).is_dir():
-        fail(f"--out {out}: exists and is not a folder")
-    profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     try:
-        session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=trial_runner,
+        session, remarks = open_session(environment, profile_path, out=out, model=model, runner=trial_runner,
                                         parallel_pictures=True)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:
-        fail(f"profile {profile_path}: cannot be moved aside ({exc.strerror or exc})")
+        fail(f"profile {profile_path}: cannot be moved aside ({reason(exc)})")
     try:
         with err_console.status("loading the sentence model ..."):
             session.load_model()
     except ModelError as exc:
         fail(str(exc))
     for remark in remarks:
-        console.print(f"[yellow]note:[/] {escape(remark)}", soft_wrap=True)
+        console.print(f"[yellow]note:[/] {shown(remark, None)}", soft_wrap=True)
     talk = Chat(session, console, echo=not sys.stdin.isatty(), table=summary_table)
     how = "interrupted"
     try:
-        try:
-            talk.trial()
-        except OSError as exc:
-            fail(f"cannot write to {out} or {profile_path} ({exc.strerror or exc})")
+        talk.trial()
         console.print("Type a sentence about the obstacles, or /help.  /quit (or Ctrl-D) leaves.")
-        how = talk.run(line_reader(Path(out) / "chat-history.txt"))
+        how = talk.run(line_reader(out / "chat-history.txt"))
     except KeyboardInterrupt:
         how = "interrupted"
     finally:
@@ -65,8 +78,8 @@ def chat(
         try:
             saved = session.save()
         except OSError as exc:
-            err_console.print(f"[bold red]error:[/] profile {profile_path} not saved ({exc.strerror or exc})")
+            theta = "  ".join(f"{t}={g:.6g}" for t, g in session.theta.items())
+            err_console.print(f"[bold red]error:[/] profile {shown(profile_path)} not saved ({shown(reason(exc))}); "
+                              f"θ was {shown(theta, None)}", soft_wrap=True)
         else:
-            console.print(f"\n{how}: profile saved to {escape(str(saved))}", soft_wrap=True)
-
-
+            console.print(f"\n{how}: profile saved to {shown(saved, None)}", soft_wrap=True)

@@ -2,126 +2,280 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, check_out_file, check_out_folder, err_console, fail, \
+    load_env, report_console, trial_runner, write_failed, write_json
 
 
 def replay(
-    prompts: Path = typer.Argument(..., help="Text file with one prompt per line (blank lines and # comments skipped)."),
+    prompts: Path = typer.Argument(..., help="Text file with one prompt per line (blank lines and # comments "
+                                   "skipped; /set, /env, /undo and /reset lines are commands)."),
     env: Optional[List[str]] = typer.Option(None, "--env", "-e", help=ENV_HELP + " Repeatable; default A."),
     profile: Optional[Path] = typer.Option(None, "--profile", "-p", help="Start from this profile's θ (read only)."),
     out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures and report.md."),
-    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write every trial as JSON here."),
+    json_path: Optional[Path] = typer.Option(
+        None, "--json", help="Also write every trial as JSON here ('-': standard output, the rest then goes to "
+        "standard error)."),
     model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    resume: bool = typer.Option(False, "--resume", help="Carry on an interrupted replay of the same prompts from "
+                                "its last finished trial (kept in OUT/replay-progress.jsonl)."),
 ) -> None:
-    """Replay a prompt file: Trial 1 without a prompt, then one trial per prompt, in each environment.
+    """Replay a prompt file: Trial 1 without a prompt, then one trial per line, in each environment.
 
-    θ is carried from prompt to prompt within an environment and starts afresh
-    (at gamma0, or at --profile's θ) in each.  Everything is checked before the
-    first trial runs; pictures and reports are written only at the end.
+    θ is carried from line to line within an environment and starts afresh (at
+    gamma0, or at --profile's θ) in each.  Everything is checked before the first
+    trial runs; each trial is recorded as it ends, so an interrupted replay keeps
+    what it finished and --resume carries on.
     """
-    import dataclasses
+    from ..environment import load_environment
+    from ..progress import PROGRESS_NAME, fingerprint
 
-    from rich.markup import escape
+    lines = _read_lines(prompts)
+    environments = _environments(env or ["A"])
+    visited = _check_lines(prompts, lines, environments)
+    theta0 = _start_theta(profile, environments)
+    out = check_out_folder("--out", out)
+    for path in [out / "report.md", out / PROGRESS_NAME] + _picture_files(out, visited):
+        check_out_file("--out", path, streams=False)
+    check_out_file("--json", json_path)
+    header = fingerprint(Path(prompts).resolve(), [e.source for e in environments], theta0, model)
+    interpreter = _interpreter(environments[0].types, model)
+    out.mkdir(parents=True, exist_ok=True)
+    progress = _progress(out / PROGRESS_NAME, header, resume, report_console(json_path))
+    run = _Run(lines, out, json_path, prompts, profile, progress, report_console(json_path))
+    try:
+        for i, e in enumerate(environments):
+            run.environment(i, e, interpreter, theta0, load_environment)
+    except KeyboardInterrupt:
+        run.interrupted()
+    run.finish()
 
-    from ..files import write_atomic
-    from ..interpreter import Interpreter, ModelError
-    from ..profile import ProfileError, read_profile
-    from ..replay import PromptFileError, markdown_report, read_prompt_file, replay_environment, trial_record
-    from ..session import Session
+
+def _read_lines(prompts: Path):
+    from ..replay import PromptFileError, read_prompt_file
 
     try:
-        lines = read_prompt_file(prompts)
+        return read_prompt_file(prompts)
     except PromptFileError as exc:
         fail(str(exc))
-    environments = []
-    seen: dict[str, int] = {}
-    for name in env or ["A"]:
+
+
+def _environments(names: List[str]):
+    import dataclasses
+
+    environments, seen = [], {}
+    for name in names:
         e = load_env(name)
         seen[e.name] = seen.get(e.name, 0) + 1
         if seen[e.name] > 1:
             e = dataclasses.replace(e, name=f"{e.name}-{seen[e.name]}")
         environments.append(e)
-    theta0 = None
-    if profile is not None:
+    return environments
+
+
+def _check_lines(prompts: Path, lines, environments):
+    """Every /set and /env line, in every environment, before anything runs; the environments visited."""
+    from ..environment import ConfigError, load_environment
+    from ..replay import PromptFileError, check_lines
+
+    visited = {e.name: e for e in environments}
+    loaded = {}
+
+    def loader(name):
+        if name not in loaded:
+            loaded[name] = load_environment(name)
+            visited.setdefault(loaded[name].name, loaded[name])
+        return loaded[name]
+
+    for e in environments:
         try:
-            theta0 = read_profile(profile).theta
-        except ProfileError as exc:
+            check_lines(prompts, lines, e, loader)
+        except (PromptFileError, ConfigError) as exc:
             fail(str(exc))
-        for e in environments:
-            if not any(t in theta0 for t in e.types):
-                fail(f"profile {profile} is for obstacle types {', '.join(theta0)}; "
-                     f"environment {e.name} has {', '.join(e.types)}")
-    out = Path(out)
-    for target in [out] + ([Path(json_path).parent] if json_path is not None else []):
-        if target.exists() and not target.is_dir():
-            fail(f"{target}: exists and is not a folder")
-    if json_path is not None and Path(json_path).is_dir():
-        fail(f"--json {json_path}: is a folder")
-    interpreter = Interpreter(environments[0].types, model=model)
+    return list(visited.values())
+
+
+def _start_theta(profile: Optional[Path], environments):
+    from ..profile import ProfileError, read_profile
+
+    if profile is None:
+        return None
+    try:
+        theta0 = read_profile(profile).theta
+    except ProfileError as exc:
+        fail(str(exc))
+    for e in environments:
+        if not any(t in theta0 for t in e.types):
+            fail(f"profile {profile} is for obstacle types {', '.join(theta0)}; "
+                 f"environment {e.name} has {', '.join(e.types)}")
+    return theta0
+
+
+def _picture_files(out: Path, environments) -> list[Path]:
+    from ..pictures import picture_paths
+
+    return [p for e in environments for p in picture_paths(out, e).values()]
+
+
+def _progress(path: Path, header: dict, resume: bool, say):
+    from ..progress import Progress, ResumeError
+    from ..terminal import shown
+
+    try:
+        if resume and path.exists():
+            progress = Progress.resume(path, header)
+            say.print(f"resuming: {len(progress.done)} finished trials in {shown(path)}", soft_wrap=True)
+            return progress
+        if resume:
+            say.print(f"nothing to resume ({shown(path)} is not there): replaying from the start", soft_wrap=True)
+        return Progress.start(path, header)
+    except ResumeError as exc:
+        fail(str(exc))
+    except OSError as exc:
+        fail(write_failed("progress file", path, exc))
+
+
+def _interpreter(types, model):
+    from ..interpreter import Interpreter, ModelError
+
+    interpreter = Interpreter(types, model=model)
     try:
         with err_console.status("loading the sentence model ..."):
             interpreter.load()
     except ModelError as exc:
         fail(str(exc))
+    return interpreter
 
-    runs = []
-    for e in environments:
-        session = Session(e, out=out, model=model, interpreter=interpreter, theta=theta0,
-                          runner=trial_runner, draw=False)
-        console.print(f"[bold]Environment {escape(e.name)}[/]  ({escape(e.source)})")
+
+class _Run:
+    """The replay as it goes: the steps finished per environment, printed and recorded as they end."""
+
+    def __init__(self, lines, out: Path, json_path, prompts, profile, progress, say):
+        self.lines, self.out, self.json_path = lines, out, json_path
+        self.prompts, self.profile, self.progress, self.say = prompts, profile, progress, say
+        self.sessions: list = []
+        self.steps: list[list] = []
+
+    @property
+    def total(self) -> int:
+        return len(self.lines) + 1
+
+    def environment(self, i: int, e, interpreter, theta0, loader) -> None:
+        from ..progress import Restorer, ResumeError
+        from ..replay import replay_environment
+        from ..session import Session
+        from ..terminal import shown
+
+        restorer = Restorer([d for d in self.progress.done if d["run"] == i], trial_runner)
+        session = Session(e, out=self.out, interpreter=interpreter, theta=theta0, runner=restorer, draw=False,
+                          loader=loader)
+        self.sessions.append(session)
+        self.steps.append([])
+        self.say.print(f"[bold]Environment {shown(e.name)}[/]  ({shown(e.source)})", soft_wrap=True)
         for note in session.notes:
-            console.print(f"  [yellow]note:[/] {escape(note)}", soft_wrap=True)
-        total = len(lines) + 1
-        befores = replay_environment(session, lines, on_trial=lambda trial: _replay_line(trial, total))
-        runs.append((session, e, befores))
+            self.say.print(f"  [yellow]note:[/] {shown(note, None)}", soft_wrap=True)
+        try:
+            replay_environment(session, self.lines, on_step=lambda step: self.step(i, step, restorer.restored))
+        except ResumeError as exc:
+            self.progress.close()
+            fail(str(exc))
 
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        report_runs, records = [], []
-        for session, e, befores in runs:
-            pictures = session.draw_pictures()
-            report_runs.append((e, session.current_trials, pictures))
-            records.append({
-                "environment": e.name,
-                "source": e.source,
-                "pictures": pictures,
-                "trials": [trial_record(t, b) for t, b in zip(session.current_trials, befores)],
-            })
-        start = (f"θ started at profile `{profile}`." if profile is not None
-                 else "θ started at each environment's gamma0.")
-        report = write_atomic(out / "report.md", markdown_report(report_runs, out, str(prompts), start))
-        if json_path is not None:
-            payload = {"prompts": str(prompts), "environments": records}
-            write_atomic(Path(json_path), json.dumps(payload, indent=1, ensure_ascii=False) + "\n")
-    except OSError as exc:
-        fail(f"cannot write the results ({exc.strerror or exc}: {getattr(exc, 'filename', '') or out})")
-    for _, _, pictures in report_runs:
-        for kind, path in pictures.items():
-            console.print(f"{kind:9s} {escape(path)}")
-    console.print(f"report    {escape(str(report))}")
-    if json_path is not None:
-        console.print(f"record    {escape(str(json_path))}")
+    def step(self, i: int, step, restored: bool) -> None:
+        from ..replay import trial_record
+
+        self.steps[i].append(step)
+        if restored:
+            return
+        record = trial_record(step.trial, step.gamma_before, step.line, step.note)
+        try:
+            self.progress.add(i, record, step.trial.episode.violation)
+        except OSError as exc:
+            self.say.print(f"[yellow]note:[/] {write_failed('progress file', self.progress.path, exc)}")
+        _replay_line(self.say, step, len(self.steps[i]), self.total, self.sessions[i].environments)
+
+    def records(self, pictures=None) -> list[dict]:
+        from ..replay import trial_record
+
+        out = []
+        for k, (session, steps) in enumerate(zip(self.sessions, self.steps)):
+            e = session.environments[next(iter(session.environments))]
+            drawn = (pictures or {}).get(k, {})
+            out.append({"environment": e.name, "source": e.source, "pictures": drawn.get(e.name, {}),
+                        **({"other_pictures": {n: p for n, p in drawn.items() if n != e.name}} if len(drawn) > 1
+                           else {}),
+                        "trials": [trial_record(s.trial, s.gamma_before, s.line, s.note) for s in steps]})
+        return out
+
+    def interrupted(self) -> None:
+        from ..terminal import shown
+
+        self.progress.close()
+        done = sum(len(s) for s in self.steps)
+        if self.json_path is not None:
+            try:
+                write_json(self.json_path, {"prompts": str(self.prompts), "complete": False,
+                                            "environments": self.records()})
+            except OSError as exc:
+                self.say.print(f"[yellow]note:[/] {write_failed('--json', self.json_path, exc)}")
+        err_console.print(f"interrupted after {done} finished trials; they are kept in {shown(self.progress.path)}"
+                          f"{' and ' + shown(self.json_path) if self.json_path is not None else ''}; the same "
+                          "command with --resume carries on", soft_wrap=True)
+        raise typer.Exit(130)
+
+    def finish(self) -> None:
+        from ..files import write_atomic
+        from ..replay import markdown_report
+        from ..terminal import shown
+
+        try:
+            pictures, report_runs = {}, []
+            for k, (session, steps) in enumerate(zip(self.sessions, self.steps)):
+                pictures[k] = {}
+                for key, env in session.environments.items():
+                    trials = session.trials[key]
+                    if trials:
+                        pictures[k][key] = session.draw_pictures(key)
+                        ids = {id(t) for t in trials}
+                        texts = [s.line.text if s.line else None for s in steps if id(s.trial) in ids]
+                        report_runs.append((env, trials, pictures[k][key], texts))
+            start = (f"θ started at profile `{self.profile}`." if self.profile is not None
+                     else "θ started at each environment's gamma0.")
+            report = write_atomic(self.out / "report.md",
+                                  markdown_report(report_runs, self.out, str(self.prompts), start))
+            if self.json_path is not None:
+                write_json(self.json_path, {"prompts": str(self.prompts), "complete": True,
+                                            "environments": self.records(pictures)})
+        except OSError as exc:
+            self.progress.close()
+            fail(f"cannot write the results ({shown(exc)}); the trials are kept in {self.progress.path}", code=1)
+        self.progress.remove()
+        for run in pictures.values():
+            for drawn in run.values():
+                for kind, path in drawn.items():
+                    self.say.print(f"{kind:9s} {shown(path, None)}", soft_wrap=True)
+        self.say.print(f"report    {shown(report, None)}", soft_wrap=True)
+        if self.json_path is not None and str(self.json_path) != "-":
+            self.say.print(f"record    {shown(self.json_path, None)}", soft_wrap=True)
 
 
-def _replay_line(trial, total: int) -> None:
-    from rich.markup import escape
+def _replay_line(say, step, k: int, total: int, environments) -> None:
+    from ..terminal import shown
 
-    e = trial.episode
-    gamma = "  ".join(f"{t}={g:.4g}" for t, g in trial.gamma.items())
-    clear = "  ".join(f"{t} {c:.3f}" for t, c in e.min_clearance_by_type().items())
-    prompt = f"“{escape(trial.prompt)}”" if trial.prompt else "(no prompt)"
-    same = "  [yellow](θ unchanged)[/]" if trial.prompt is not None and not trial.changed else ""
+    trial, e = step.trial, step.trial.episode
+    where = "" if trial.environment == next(iter(environments)) else f" (Trial {trial.number} in {shown(trial.environment)})"
+    gamma = "  ".join(f"{shown(t)}={g:.4g}" for t, g in trial.gamma.items())
+    clear = "  ".join(f"{shown(t)} {c:.3f}" for t, c in e.min_clearance_by_type().items())
+    what = step.line.text if step.line is not None else None
+    prompt = f"“{shown(what)}”" if what else "(no prompt)"
+    same = "  [yellow](θ unchanged)[/]" if step.line is not None and not trial.changed else ""
+    note = f"  [yellow]({shown(step.note)})[/]" if step.note else ""
     goal = "" if e.reached_goal else "  [red]goal not reached[/]"
-    console.print(
-        f"  Trial {trial.number}/{total} {prompt}: γ {gamma}{same} · {e.steps} steps{goal} · "
+    say.print(
+        f"  Trial {k}/{total}{where} {prompt}: γ {gamma}{same}{note} · {e.steps} steps{goal} · "
         f"min clearance {clear} · violations {e.barrier_violations}",
         soft_wrap=True,
     )
-
-
