@@ -14,6 +14,8 @@ from typing import Callable, Iterator
 from rich.console import Console
 from rich.markup import escape
 
+from .terminal import shown
+
 from .environment import ConfigError
 from .session import Change, Session, SessionError
 
@@ -46,11 +48,11 @@ def _arrow(before: float | None, after: float) -> str:
 
 def format_marker(marker) -> str:
     sign = {-1: "−1", 0: "0", 1: "+1"}
-    return "  ".join(f"{escape(t)} {sign.get(int(s), s)}" for t, s in marker.items())
+    return "  ".join(f"{shown(t)} {sign.get(int(s), s)}" for t, s in marker.items())
 
 
 def format_theta(change: Change, types) -> str:
-    return "  ".join(f"{escape(t)} {_arrow(change.gamma_before.get(t), change.gamma_after[t])}" for t in types)
+    return "  ".join(f"{shown(t)} {_arrow(change.gamma_before.get(t), change.gamma_after[t])}" for t in types)
 
 
 def line_reader(history_file: Path | None, stdin=None) -> Iterator[str | None]:
@@ -117,7 +119,7 @@ class Chat:
         self.console.print(text, style=style, soft_wrap=True)
 
     def problem(self, text: str) -> None:
-        self.console.print(f"[bold red]![/] {escape(text)}", soft_wrap=True)
+        self.console.print(f"[bold red]![/] {shown(text, None)}", soft_wrap=True)
 
     def show_trial(self, trial) -> None:
         env = self.session.env
@@ -127,20 +129,20 @@ class Chat:
         elif trial.note and trial.number > 1:
             title += f" ({trial.note})"
         if self.table is not None:
-            self.console.print(self.table(env, trial.episode, title=escape(title)))
+            self.console.print(self.table(env, trial.episode, title=shown(title)))
         for kind, path in trial.pictures.items():
-            self.say(f"  {kind:9s} {escape(path)}")
+            self.say(f"  {kind:9s} {shown(path, None)}")
 
     def show_theta(self) -> None:
         s = self.session
-        here = "  ".join(f"{escape(t)}={g:.4g}" for t, g in s.gamma.items())
-        self.say(f"θ in {escape(s.env.name)}: {here}")
+        here = "  ".join(f"{shown(t)}={g:.4g}" for t, g in s.gamma.items())
+        self.say(f"θ in {shown(s.env.name)}: {here}")
         others = {t: g for t, g in s.theta.items() if t not in s.env.types}
         if others:
-            self.say("  other types: " + "  ".join(f"{escape(t)}={g:.4g}" for t, g in others.items()))
+            self.say("  other types: " + "  ".join(f"{shown(t)}={g:.4g}" for t, g in others.items()))
         if s.profile_path is not None:
             trials = sum(1 for h in s.history if h.trial is not None)
-            self.say(f"  profile: {escape(str(s.profile_path))} ({trials} trials)")
+            self.say(f"  profile: {shown(str(s.profile_path), None)} ({trials} trials)")
 
     # ---------------------------------------------------------------- actions
 
@@ -151,14 +153,14 @@ class Chat:
     def show_warnings(self) -> None:
         """Say once what the session could not write (a profile save, pictures)."""
         for warning in self.session.warnings:
-            self.console.print(f"[yellow]note:[/] {escape(warning)}", soft_wrap=True)
+            self.console.print(f"[yellow]note:[/] {shown(warning, None)}", soft_wrap=True)
         self.session.warnings.clear()
 
     def after_change(self, change: Change, always: bool = False) -> None:
         types = self.session.env.types
         self.say(f"  θ: {format_theta(change, types)}")
         for note in change.notes:
-            self.say(f"  {escape(note)}")
+            self.say(f"  {shown(note, None)}")
         here_changed = any(change.gamma_before.get(t) != change.gamma_after[t] for t in types)
         if here_changed or always:
             self.trial()
@@ -175,7 +177,7 @@ class Chat:
             return
         self.say(f"  marker: {format_marker(change.marker)}")
         if change.note:
-            self.say(f"  {escape(change.note)}", style="dim")
+            self.say(f"  {shown(change.note, None)}", style="dim")
         self.after_change(change)
 
     def command(self, line: str) -> bool:
@@ -197,7 +199,7 @@ class Chat:
             except SessionError as exc:
                 self.problem(str(exc))
                 return True
-            self.say(f"  {escape(change.note)}")
+            self.say(f"  {shown(change.note, None)}")
             self.after_change(change)
         elif name == "reset":
             self.after_change(s.reset())
@@ -205,7 +207,7 @@ class Chat:
             self.switch(arg)
         elif name == "save":
             path = s.save()
-            self.say(f"profile saved: {escape(str(path))}" if path else "no profile to save")
+            self.say(f"profile saved: {shown(str(path), None)}" if path else "no profile to save")
         else:
             self.problem(f"unknown command /{name}; type /help for the commands")
         return True
@@ -243,9 +245,9 @@ class Chat:
         except ConfigError as exc:
             self.problem(f"{exc}; staying in environment {s.env.name}")
             return
-        self.say(f"now in environment [bold]{escape(s.env.name)}[/]  ({escape(s.env.source)})")
+        self.say(f"now in environment [bold]{shown(s.env.name)}[/]  ({shown(s.env.source, None)})")
         for note in change.notes:
-            self.say(f"  {escape(note)}")
+            self.say(f"  {shown(note, None)}")
         trials = s.current_trials
         if trials and trials[-1].gamma == s.gamma:
             self.say(f"  θ unchanged since Trial {trials[-1].number} here: no new trial", style="dim")
@@ -260,7 +262,7 @@ class Chat:
             self.problem("that line is not UTF-8 text; type it again")
             return True
         if self.echo:
-            self.say(f"[dim]{PROMPT}[/]{escape(line)}")
+            self.say(f"[dim]{PROMPT}[/]{shown(line, None)}")
         text = line.strip()
         if not text:
             self.problem("empty prompt: type a sentence about an obstacle, or /help")

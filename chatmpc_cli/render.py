@@ -25,8 +25,14 @@ def _pyplot():
 
 
 def _save(fig, path: Path) -> Path:
-    """Write atomically: a reader never sees a half-written picture."""
+    """Write atomically: a reader never sees a half-written picture.  Every text is
+    drawn as written: a '$' in a type name or prompt is not mathtext."""
+    from matplotlib.text import Text
+
     from .files import write_atomic
+
+    for text in fig.findobj(Text):
+        text.set_parse_math(False)
 
     return write_atomic(
         Path(path), lambda f: fig.savefig(f, dpi=130, bbox_inches="tight", format="png"), durable=False
