@@ -300,7 +300,7 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         if isinstance(value, dict):
             unknown = [k for k in value if k not in types]
             if unknown:
-                v.fail(f"{where}.{unknown[0]}", f"no obstacle of this type; types are {', '.join(types)}")
+                v.fail(f"{where}.{_key(unknown[0])}", f"no obstacle of this type; types are {', '.join(types)}")
             out = {}
             for t in types:
                 out[t] = check(f"{where}.{t}", value.get(t, default))
@@ -339,7 +339,7 @@ class _Validator:
             if key not in allowed:
                 inside = f" in {where}" if where else ""
                 self.fail(
-                    f"{where}.{key}" if where else str(key),
+                    f"{where}.{_key(key)}" if where else _key(key),
                     f"unknown key{inside}; expected one of {', '.join(sorted(allowed))}",
                 )
         for key in required:
@@ -395,6 +395,12 @@ class _Validator:
             if unicodedata.category(ch) in ("Cc", "Cf", "Cs", "Co", "Zl", "Zp"):
                 self.fail(where, f"must not hold control characters; got U+{ord(ch):04X} at position {i + 1}")
         return text
+
+
+def _key(key: Any) -> str:
+    """A key as an error names it: at most 40 characters."""
+    text = str(key)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def _kind(value: Any, limit: int = 30) -> str:

@@ -43,7 +43,8 @@ def replay(
         check_out_file("--out", path, streams=False)
     check_out_file("--json", json_path)
     header = fingerprint(Path(prompts).resolve(), [e.source for e in environments], theta0, model)
-    interpreter = _interpreter(environments[0].types, model)
+    needs_model = any(line.command is None for line in lines)        # commands alone need no sentence model
+    interpreter = _interpreter(environments[0].types, model) if needs_model else None
     out.mkdir(parents=True, exist_ok=True)
     progress = _progress(out / PROGRESS_NAME, header, resume, report_console(json_path))
     run = _Run(lines, out, json_path, prompts, profile, progress, report_console(json_path))
