@@ -113,6 +113,7 @@ def shipped_environments() -> dict[str, Path]:
 def resolve_environment(name_or_path: str | Path) -> Path:
     """Map ``A`` to the shipped ``environments/A.yaml``; anything else is a path."""
     text = str(name_or_path)
+    text_shown = text if len(text) <= 80 else text[:50] + "..." + text[-27:]     # named in errors below
     shipped = shipped_environments()
     try:
         if text in shipped and not Path(text).exists():
@@ -120,13 +121,14 @@ def resolve_environment(name_or_path: str | Path) -> Path:
         path = Path(text).expanduser()
         if not path.exists():
             names = ", ".join(shipped) or "none"
-            raise ConfigError(f"{text}: no such environment file (shipped environments: {names})")
+            raise ConfigError(f"{text_shown}: no such environment file (shipped environments: {names})")
         if path.is_dir():
-            raise ConfigError(f"{text}: is a folder, not an environment file")
-    except (OSError, ValueError) as exc:
-        if isinstance(exc, ConfigError):
-            raise
-        raise ConfigError(f"{text}: cannot be used as an environment file ({reason(exc) if isinstance(exc, OSError) else exc})") from None
+            raise ConfigError(f"{text_shown}: is a folder, not an environment file")
+    except ConfigError:
+        raise
+    except (OSError, ValueError) as exc:        # a name too long, a NUL in it
+        why = reason(exc) if isinstance(exc, OSError) else str(exc)
+        raise ConfigError(f"{text_shown}: cannot be used as an environment file ({why})") from None
     return path
 
 

@@ -1,10 +1,12 @@
 """Shared by the hostile battery (tests/test_hostile_*.py): run the real command
 line on a case, classify what happened, and tally outcomes per category.
 
-Outcomes: ``accepted`` (exit 0), ``error`` (a non-zero exit with one clean
-``error:`` line, no traceback), ``traceback``, ``hang`` (no exit within the
-time allowed), ``messy`` (non-zero exit without a clean one-line error).  The
-battery asserts that only the first two occur.  With ``CHATMPC_BATTERY_LOG``
+Outcomes: ``accepted`` (exit 0), ``moved aside`` (an unreadable profile backed
+up and a fresh one started), ``error`` (exit 1 or 2 with one clean ``error:``
+line), ``usage`` (typer's own usage error for an unknown option), ``interrupted``
+(Ctrl-C: exit 130, said so), and the ones the battery must never see:
+``traceback``, ``hang`` (no exit within the time allowed) and ``messy`` (a
+non-zero exit without a clean one-line error).  With ``CHATMPC_BATTERY_LOG``
 set to a file, every case appends ``category outcome`` to it, so a run of the
 battery can be summed up (``python tests/hostile.py LOG``).
 """
@@ -50,6 +52,10 @@ def classify(code: int | None, stderr: str, crashed: bool = False) -> str:
         return "hang"
     if code == 0:
         return "accepted"
+    if code == 130 and "interrupted" in stderr:
+        return "interrupted"
+    if code == 2 and "Usage:" in stderr and "Try '" in stderr:
+        return "usage"                              # typer's own usage error: exit 2, usage and the problem
     errors = [line for line in stderr.splitlines() if line.startswith("error:")]
     return "error" if len(errors) == 1 and code in (1, 2) else "messy"
 
@@ -85,22 +91,26 @@ def explain(outcome: str, result) -> str:
 
 
 def clean(outcome: str) -> bool:
-    return outcome in ("accepted", "error")
+    return outcome in ("accepted", "error", "usage", "interrupted")
+
+
+class _Switch:
+    def __init__(self, read_only, writable):
+        self.read_only, self.writable = read_only, writable
 
 
 @contextmanager
 def folder_made_read_only(folder: Path):
-    """``folder``, and a function that makes it read-only for this process.
+    """``folder``, with ``read_only()`` and ``writable()`` to switch it for this process.
 
-    Without privileges, chmod 555 does it.  Root writes through permissions, so as
-    root the folder is a small tmpfs of its own, remounted read-only (EROFS, as a
-    full or failing disk would give); where mounting is not allowed the test is
-    skipped."""
+    Without privileges, chmod does it.  Root writes through permissions, so as root
+    the folder is a small tmpfs of its own, remounted read-only (EROFS, as a failing
+    disk would give); where mounting is not allowed the test is skipped."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     if os.geteuid() != 0:
         try:
-            yield lambda: folder.chmod(0o555)
+            yield _Switch(lambda: folder.chmod(0o555), lambda: folder.chmod(0o755))
         finally:
             folder.chmod(0o755)
         return
@@ -108,11 +118,11 @@ def folder_made_read_only(folder: Path):
     if mounted.returncode != 0:
         pytest.skip("running as root without permission to mount a read-only file system")
 
-    def make_read_only():
-        subprocess.run(["mount", "-o", "remount,ro", str(folder)], check=True, capture_output=True)
+    def remount(how):
+        return lambda: subprocess.run(["mount", "-o", f"remount,{how}", str(folder)], check=True, capture_output=True)
 
     try:
-        yield make_read_only
+        yield _Switch(remount("ro"), remount("rw"))
     finally:
         subprocess.run(["umount", "-l", str(folder)], capture_output=True)
 
@@ -122,7 +132,7 @@ def summary(log: Path) -> str:
     for line in Path(log).read_text(encoding="utf-8").splitlines():
         category, outcome = line.rsplit(" ", 1)
         counts.setdefault(category, Counter())[outcome] += 1
-    kinds = ["accepted", "error", "traceback", "hang", "messy"]
+    kinds = ["accepted", "moved aside", "error", "usage", "interrupted", "traceback", "hang", "messy"]
     rows = [f"| category | cases | {' | '.join(kinds)} |", "|---|---:|" + "---:|" * len(kinds)]
     total = Counter()
     for category in sorted(counts):

@@ -183,8 +183,8 @@ def test_stale_temporary_files_of_dead_processes_are_cleaned(tmp_path):
 
 
 def test_a_read_only_folder_is_found_before_work(tmp_path, place):
-    with folder_made_read_only(place / "ro") as make_read_only:
-        make_read_only()
+    with folder_made_read_only(place / "ro") as switch:
+        switch.read_only()
         assert folder_problem(place / "ro") == "is a folder where files cannot be created " + (
             "(read-only file system)" if os.geteuid() == 0 else "(permission denied)")
         assert "ro: is a folder where files cannot be created" in file_problem(place / "ro" / "r.json")

@@ -223,9 +223,10 @@ def test_ctrl_c_stops_a_replay_at_once_and_kill_9_keeps_the_finished_trials(tmp_
             _, err = child.communicate(timeout=30)
         except subprocess.TimeoutExpired:
             child.kill()
-            record("replay: signal mid-run", "hang")
+            record(f"replay: {how.name} mid-run, finished trials kept", "hang")
             pytest.fail(f"replay did not stop within 30 s of {how.name}")
-        record("replay: signal mid-run", "error" if "Traceback" not in err else "traceback")
+        outcome = "traceback" if "Traceback" in err else "interrupted" if how == signal.SIGINT else "accepted"
+        record(f"replay: {how.name} mid-run, finished trials kept", outcome)
         assert time.monotonic() - sent < 10 and "Traceback" not in err
         done = [json.loads(line) for line in progress.read_text().splitlines()[1:]]
         assert len(done) >= 5 and [d["record"]["trial"] for d in done] == list(range(1, len(done) + 1))

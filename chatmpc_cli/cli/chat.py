@@ -79,7 +79,6 @@ def _chat(environment, profile_path: Path, out: Path, model) -> None:
             saved = session.save()
         except OSError as exc:
             theta = "  ".join(f"{t}={g:.6g}" for t, g in session.theta.items())
-            err_console.print(f"[bold red]error:[/] profile {shown(profile_path)} not saved ({shown(reason(exc))}); "
-                              f"θ was {shown(theta, None)}", soft_wrap=True)
+            fail(f"profile {profile_path} not saved ({reason(exc)}); θ was {theta}", code=1)
         else:
             console.print(f"\n{how}: profile saved to {shown(saved, None)}", soft_wrap=True)

@@ -188,15 +188,15 @@ class _Run:
     def step(self, i: int, step, restored: bool) -> None:
         from ..replay import trial_record
 
-        self.steps[i].append(step)
-        if restored:
-            return
-        record = trial_record(step.trial, step.gamma_before, step.line, step.note)
-        try:
-            self.progress.add(i, record, step.trial.episode.violation)
-        except OSError as exc:
-            self.say.print(f"[yellow]note:[/] {write_failed('progress file', self.progress.path, exc)}")
-        _replay_line(self.say, step, len(self.steps[i]), self.total, self.sessions[i].environments)
+        if not restored:
+            record = trial_record(step.trial, step.gamma_before, step.line, step.note)
+            try:
+                self.progress.add(i, record, step.trial.episode.violation)
+            except OSError as exc:
+                self.say.print(f"[yellow]note:[/] {write_failed('progress file', self.progress.path, exc)}")
+        self.steps[i].append(step)                  # counted once it is kept
+        if not restored:
+            _replay_line(self.say, step, len(self.steps[i]), self.total, self.sessions[i].environments)
 
     def records(self, pictures=None) -> list[dict]:
         from ..replay import trial_record
@@ -215,7 +215,10 @@ class _Run:
         from ..terminal import shown
 
         self.progress.close()
-        done = sum(len(s) for s in self.steps)
+        try:                                        # what the progress file keeps, restored trials included
+            done = self.progress.path.read_text(encoding="utf-8").count("\n") - 1
+        except OSError:
+            done = sum(len(s) for s in self.steps)
         if self.json_path is not None:
             try:
                 write_json(self.json_path, {"prompts": str(self.prompts), "complete": False,
