@@ -31,6 +31,7 @@ class Obstacle:
     type: str
     position: tuple[float, float]
     margin: float
+    aliases: tuple[str, ...] = ()    # the user's other words for this type ("kitty" for cat)
 
     def clearance(self, positions: np.ndarray) -> np.ndarray:
         """Distance from each position (..., 2) to the margin circle (negative inside)."""
@@ -71,6 +72,15 @@ class Environment:
         return tuple(dict.fromkeys(o.type for o in self.obstacles))
 
     @property
+    def aliases(self) -> dict[str, tuple[str, ...]]:
+        """Other words for each type, from all its obstacles (types without any left out)."""
+        out: dict[str, tuple[str, ...]] = {}
+        for o in self.obstacles:
+            if o.aliases:
+                out[o.type] = tuple(dict.fromkeys(out.get(o.type, ()) + o.aliases))
+        return out
+
+    @property
     def x_goal(self) -> np.ndarray:
         return np.array([self.goal[0], self.goal[1], 0.0, 0.0])
 
@@ -87,7 +97,8 @@ DEFAULT_UPDATE_CONSTANT = 2.0
 # and the pictures behave.  Each limit is named in the error that enforces it.
 MAX_FILE_BYTES = 1 << 20
 MAX_OBSTACLES = 200
-MAX_NAME_CHARS = 64                  # a type name or the environment's name
+MAX_NAME_CHARS = 64                  # a type name, an alias or the environment's name
+MAX_ALIASES = 32                     # per obstacle
 MIN_HORIZON, MAX_HORIZON = 2, 100    # one step: the terminal weight keeps the robot from ever starting
 MAX_BARRIER_ROWS = 2000              # obstacles x horizon: the largest subproblem
 MAX_STEPS = 1000
@@ -100,7 +111,7 @@ MIN_INPUT_WEIGHT = 1e-6
 MAX_UPDATE_CONSTANT = 100.0
 _TOP_KEYS = {"name", "start", "goal", "obstacles", "controller", "personalization"}
 _REQUIRED = ("start", "goal", "obstacles")
-_OBSTACLE_KEYS = {"type", "position", "margin"}
+_OBSTACLE_KEYS = {"type", "position", "margin", "aliases"}
 _PERSONALIZATION_KEYS = {"gamma0", "update_constant"}
 
 
@@ -217,7 +228,9 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
         otype = v.word(f"{where}.type", raw["type"], "a non-empty word such as vase or toy")
         position = v.vector(f"{where}.position", raw["position"], 2, MAX_COORDINATE)
         margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True, limit=MAX_COORDINATE)
-        obstacles.append(Obstacle(otype, (position[0], position[1]), margin))
+        aliases = _aliases(v, f"{where}.aliases", raw.get("aliases", []))
+        obstacles.append(Obstacle(otype, (position[0], position[1]), margin, aliases))
+    _check_aliases(v, obstacles)
 
     controller = _controller(v, data.get("controller"))
     rows = len(obstacles) * controller.horizon
@@ -246,6 +259,27 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
         update_constant=update_constant,
         source=source,
     )
+
+
+def _aliases(v: "_Validator", where: str, raw: Any) -> tuple[str, ...]:
+    if not isinstance(raw, list):
+        v.fail(where, f"must be a list of words such as [kitty, kitten]; got {_kind(raw)}")
+    if len(raw) > MAX_ALIASES:
+        v.fail(where, f"at most {MAX_ALIASES} aliases; got {len(raw)}")
+    out = [v.word(f"{where}[{i}]", alias, "a non-empty word") for i, alias in enumerate(raw)]
+    return tuple(dict.fromkeys(out))
+
+
+def _check_aliases(v: "_Validator", obstacles: list[Obstacle]) -> None:
+    """An alias names one type only: never another type, nor another type's alias."""
+    owner: dict[str, str] = {o.type.casefold(): o.type for o in obstacles}
+    for j, o in enumerate(obstacles):
+        for i, alias in enumerate(o.aliases):
+            key = alias.casefold()
+            other = owner.setdefault(key, o.type)
+            if other != o.type:
+                what = "the name of type" if other.casefold() == key else "already an alias of"
+                v.fail(f"obstacles[{j}].aliases[{i}]", f"{alias!r} is {what} {other!r}; an alias names one type")
 
 
 def _controller(v: "_Validator", raw: Any) -> ControllerConfig:

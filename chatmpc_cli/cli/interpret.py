@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from typing import List, Optional
 
@@ -22,6 +23,8 @@ def interpret(
     """Show how prompts change theta: the update marker and gamma before and after.
 
     Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    A reading the interpreter is unsure of is shown with the question the chat would
+    ask, and not applied.
     """
     from rich.table import Table
 
@@ -32,7 +35,7 @@ def interpret(
     environment = load_env(env)
     if update not in MODES:
         fail(f"--update {update!r}: expected {' or '.join(MODES)}")
-    interpreter = Interpreter(environment.types, model=model)
+    interpreter = Interpreter(environment.types, model=model, aliases=environment.aliases)
     try:
         interpreter.load()
     except ModelError as exc:
@@ -69,6 +72,10 @@ def interpret(
             failed += 1
             err_console.print(f"[bold red]error:[/] {where}: {shown(problem, 2000)}", soft_wrap=True)
             continue
+        if result.question is not None:     # nobody to ask here: like replay, only confident readings apply
+            reading = result
+            result = result.unapplied(f"unsure, and not confirmed ({result.question})")
+            result = dataclasses.replace(result, marker=dict(reading.marker))
         theta = dict(result.gamma_after)
         if as_json:
             sys.stdout.write(json_text(result.as_dict(), indent=None) + "\n")
@@ -85,6 +92,9 @@ def interpret(
             sign = {-1: "[red]-1[/]", 0: "0", 1: "[green]+1[/]"}[s]
             table.add_row(shown(t), sign, f"{result.gamma_before[t]:.4g}", f"{result.gamma_after[t]:.4g}")
         console.print(table, markup=True)
+        if result.question is not None:
+            console.print(f"  [yellow]would ask:[/] {shown(result.question, None)} (confidence "
+                          f"{result.confidence:.2f}; not applied)", soft_wrap=True)
         console.print(f"  [dim]{shown(result.note, None)}[/]", soft_wrap=True)
     if failed:
         raise typer.Exit(1)
