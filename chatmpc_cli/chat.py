@@ -184,13 +184,13 @@ class Chat:
     def confirm(self, question: str) -> bool:
         """Ask an unsure reading back ("Keep further from the aquarium? [y/N]"); one line
         from the same reader as the prompts, yes only on y or yes."""
-        self.say("  " + escape(f"{question} [y/N]"))
+        self.say("  " + shown(f"{question} [y/N]", None))
         try:
             answer = next(self._lines)
         except StopIteration:
             answer = None
         if self.echo and answer is not None:
-            self.say(f"[dim]{PROMPT}[/]{escape(answer)}")
+            self.say(f"[dim]{PROMPT}[/]{shown(answer, None)}")
         return (answer or "").strip().lower() in ("y", "yes")
 
     def command(self, line: str) -> bool:

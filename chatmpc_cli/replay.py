@@ -169,8 +169,11 @@ class Step:
 
 def replay_environment(session: Session, lines: Sequence[Line],
                        on_step: Callable[[Step], None] | None = None) -> list[Step]:
-    """Trial 1 without a prompt, then a line and a trial per line, theta carried from
-    each to the next; the caller sees every step as it is done through ``on_step``."""
+    """Trial 1 without a prompt, then a line and a trial per line (``Line`` or
+    ``(number, text)``), theta carried from each to the next; the caller sees every
+    step as it is done through ``on_step``.  An unsure reading is never applied:
+    there is nobody to ask."""
+    lines = [line if isinstance(line, Line) else Line(*line) for line in lines]
     steps: list[Step] = []
     trial = session.run_trial()
     steps.append(Step(None, trial, None))
