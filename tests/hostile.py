@@ -20,12 +20,6 @@ from collections import Counter
 from contextlib import contextmanager
 from pathlib import Path
 
-import pytest
-
-from typer.testing import CliRunner
-
-from chatmpc_cli.cli import app
-
 GOOD_ENV = """\
 name: T
 start: [-5.0, -5.0, 0.0, 0.0]
@@ -35,14 +29,16 @@ obstacles:
   - {type: toy,  position: [-3.0, -1.0], margin: 0.5}
 """
 
-runner = CliRunner()
+_runner: list = []
+# hypothesis settings of the battery: the same cases on every run (no example database), no deadline
+STABLE = {"deadline": None, "derandomize": True, "database": None}
 
 
 def record(category: str, outcome: str) -> None:
     log = os.environ.get("CHATMPC_BATTERY_LOG")
     if log:
         with open(log, "a", encoding="utf-8") as f:
-            f.write(f"{category} {outcome}\n")
+            f.write(f"{category}\t{outcome}\n")
 
 
 def classify(code: int | None, stderr: str, crashed: bool = False) -> str:
@@ -62,7 +58,13 @@ def classify(code: int | None, stderr: str, crashed: bool = False) -> str:
 
 def invoke(category: str, *args, input=None):
     """The command in this process (typer's CliRunner); returns (outcome, result)."""
-    result = runner.invoke(app, [str(a) for a in args], input=input)
+    from typer.testing import CliRunner
+
+    from chatmpc_cli.cli import app
+
+    if not _runner:
+        _runner.append(CliRunner())
+    result = _runner[0].invoke(app, [str(a) for a in args], input=input)
     crashed = result.exception is not None and not isinstance(result.exception, SystemExit)
     outcome = classify(result.exit_code, result.stderr, crashed)
     record(category, outcome)
@@ -106,6 +108,8 @@ def folder_made_read_only(folder: Path):
     Without privileges, chmod does it.  Root writes through permissions, so as root
     the folder is a small tmpfs of its own, remounted read-only (EROFS, as a failing
     disk would give); where mounting is not allowed the test is skipped."""
+    import pytest
+
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     if os.geteuid() != 0:
@@ -130,7 +134,7 @@ def folder_made_read_only(folder: Path):
 def summary(log: Path) -> str:
     counts: dict[str, Counter] = {}
     for line in Path(log).read_text(encoding="utf-8").splitlines():
-        category, outcome = line.rsplit(" ", 1)
+        category, outcome = line.split("\t")
         counts.setdefault(category, Counter())[outcome] += 1
     kinds = ["accepted", "moved aside", "error", "usage", "interrupted", "traceback", "hang", "messy"]
     rows = [f"| category | cases | {' | '.join(kinds)} |", "|---|---:|" + "---:|" * len(kinds)]

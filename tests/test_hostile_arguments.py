@@ -10,7 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hostile import GOOD_ENV, clean, explain, invoke
+from hostile import GOOD_ENV, STABLE, clean, explain, invoke
 
 gamma_text = st.one_of(
     st.text(max_size=12),
@@ -23,7 +23,7 @@ name = st.text(st.characters(blacklist_characters="/\x00", blacklist_categories=
     .filter(lambda s: s not in (".", ".."))
 
 
-@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=60, suppress_health_check=list(HealthCheck), **STABLE)
 @given(gammas=st.lists(gamma_text, max_size=3), env=st.one_of(st.just("env.yaml"), st.just("A"), name),
        out=st.one_of(st.just("o"), name), json_name=st.one_of(st.none(), st.just("-"), name))
 def test_run_with_generated_arguments_never_tracebacks(tmp_path_factory, monkeypatch, gammas, env, out, json_name):

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from chatmpc_cli import environment as E
 from chatmpc_cli.environment import ConfigError, load_environment
-from hostile import GOOD_ENV, explain, invoke, record
+from hostile import GOOD_ENV, STABLE, explain, invoke, record
 
 GOOD = yaml.safe_load(GOOD_ENV)
 FIELDS = [("name",), ("start",), ("start", 2), ("goal",), ("goal", 0), ("obstacles",), ("obstacles", 0),
@@ -73,7 +73,7 @@ def _check_loaded(path, category: str) -> None:
     assert all(len(t) <= E.MAX_NAME_CHARS and t.isprintable() for t in env.types)
 
 
-@settings(max_examples=400, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=400, suppress_health_check=list(HealthCheck), **STABLE)
 @given(where=st.sampled_from(FIELDS), value=hostile_value)
 def test_a_field_replaced_by_anything_loads_within_limits_or_is_one_line(tmp_path_factory, where, value):
     path = tmp_path_factory.mktemp("env") / "e.yaml"
@@ -81,7 +81,7 @@ def test_a_field_replaced_by_anything_loads_within_limits_or_is_one_line(tmp_pat
     _check_loaded(path, "environments: a field replaced (hypothesis)")
 
 
-@settings(max_examples=300, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=300, suppress_health_check=list(HealthCheck), **STABLE)
 @given(at=st.integers(min_value=0, max_value=len(GOOD_ENV)), cut=st.integers(0, 8),
        junk=st.one_of(st.binary(max_size=12), st.sampled_from([b"[", b"{", b"&a ", b"*a", b"!!python/object:os.system",
                                                                b"\t", b"\r", b"\xef\xbb\xbf", b"<<: ", b"? "])))
@@ -175,7 +175,7 @@ def test_a_type_that_is_markup_or_mathtext_is_accepted_and_shown_as_written(tmp_
 coordinate = st.floats(-E.MAX_COORDINATE, E.MAX_COORDINATE)
 
 
-@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=40, suppress_health_check=list(HealthCheck), **STABLE)
 @given(start=st.tuples(coordinate, coordinate, st.floats(-E.MAX_SPEED, E.MAX_SPEED),
                        st.floats(-E.MAX_SPEED, E.MAX_SPEED)),
        goal=st.tuples(coordinate, coordinate),

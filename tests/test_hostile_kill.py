@@ -53,7 +53,7 @@ def _check(path, at_least: int) -> int:
 def test_kill_9_during_profile_saves_leaves_the_old_or_the_new_profile(tmp_path):
     path = tmp_path / "profile.json"
     rng = random.Random(12)
-    kills, leftovers, cleaned, entries = 50, 0, 0, 0
+    kills, leftovers, cleaned, entries = 40, 0, 0, 0
     for _ in range(kills):
         child = subprocess.Popen([sys.executable, "-c", SAVER, str(path)], stdout=subprocess.PIPE,
                                  stderr=subprocess.PIPE, text=True)

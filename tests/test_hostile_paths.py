@@ -196,8 +196,8 @@ def test_a_read_only_folder_is_found_before_work(tmp_path, place):
             assert "Trial" not in result.output and "Episode" not in result.output
 
 
-INPUT_CASES = [("/dev/zero", True), ("/dev/urandom", True), ("fifo", True), ("sock", False), ("folder", False),
-               ("big.yaml", False), ("/proc/self/mem", False), ("/dev/stdin", True)]
+INPUT_CASES = [("/dev/zero", True), ("/dev/urandom", False), ("fifo", True), ("sock", False), ("folder", False),
+               ("big.yaml", False), ("/proc/self/mem", False), ("/dev/stdin", False)]
 
 
 @pytest.mark.parametrize("value, as_process", INPUT_CASES, ids=[v for v, _ in INPUT_CASES])

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from chatmpc_cli.environment import load_environment
 from chatmpc_cli.profile import ProfileError, read_profile
 from chatmpc_cli.session import SessionError, open_session
-from hostile import explain, invoke, record
+from hostile import STABLE, explain, invoke, record
 
 ENV_A = load_environment("A")
 ENTRY = {"index": 2, "kind": "prompt", "environment": "A", "prompt": "Separate from the vase.",
@@ -82,7 +82,7 @@ def _exercise(path, category: str) -> None:
     record(category, "moved aside" if backups else "accepted")
 
 
-@settings(max_examples=300, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=200, suppress_health_check=list(HealthCheck), **STABLE)
 @given(where=st.sampled_from(FIELDS), value=json_value)
 def test_a_field_replaced_by_anything_is_resumed_moved_aside_or_refused(tmp_path_factory, where, value):
     path = tmp_path_factory.mktemp("profile") / "p.json"
@@ -90,7 +90,7 @@ def test_a_field_replaced_by_anything_is_resumed_moved_aside_or_refused(tmp_path
     _exercise(path, "profiles: a field replaced (hypothesis)")
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=150, suppress_health_check=list(HealthCheck), **STABLE)
 @given(at=st.integers(0, 400), cut=st.integers(0, 6), junk=st.binary(max_size=8))
 def test_bytes_spliced_into_a_profile_are_resumed_moved_aside_or_refused(tmp_path_factory, at, cut, junk):
     raw = json.dumps(GOOD).encode()

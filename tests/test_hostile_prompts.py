@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from chatmpc_cli.files import iter_lines, split_lines
 from chatmpc_cli.replay import COMMANDS, PromptFileError, read_prompt_file
-from hostile import explain, invoke, record
+from hostile import STABLE, explain, invoke, record
 
 PIECES = ["Separate from the vase.", "You don't have to be so careful about the toy.", "/set vase=0.1", "/set toy=2",
           "/set vase", "/SET Vase=0.3", "/undo", "/undo now", "/reset", "/env B", "/env", "/gamma", "/help", "/quit",
@@ -41,7 +41,7 @@ def expected_lines(data: bytes) -> list[bytes]:
     return lines[:-1] if lines and lines[-1] == b"" else lines
 
 
-@settings(max_examples=300, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=300, suppress_health_check=list(HealthCheck), **STABLE)
 @given(data=prompt_files())
 def test_a_generated_prompt_file_is_read_by_the_rule_or_refused_in_one_line(tmp_path_factory, data):
     path = tmp_path_factory.mktemp("p") / "p.txt"
@@ -61,7 +61,7 @@ def test_a_generated_prompt_file_is_read_by_the_rule_or_refused_in_one_line(tmp_
             assert line.command in COMMANDS                     # a slash line is a command, never a sentence
 
 
-@settings(max_examples=200, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=200, suppress_health_check=list(HealthCheck), **STABLE)
 @given(data=st.binary(max_size=200).map(lambda b: b.replace(b"a", b"\r").replace(b"b", b"\n")),
        chunks=st.lists(st.integers(1, 7), min_size=1, max_size=50))
 def test_lines_are_the_same_however_the_stream_arrives(data, chunks):
@@ -189,6 +189,9 @@ def test_an_interrupted_replay_keeps_its_trials_and_resume_carries_on(tmp_path, 
     assert kept["complete"] is False and [len(e["trials"]) for e in kept["environments"]] == [9, 2]
     assert len((out / "replay-progress.jsonl").read_text().splitlines()) == 1 + 11
     monkeypatch.setattr(replay_command, "trial_runner", real)
+    outcome, result = invoke("replay: again without --resume", *args, "--out", out)
+    assert outcome == "error" and "add --resume to carry on" in result.stderr        # the kept trials stay kept
+    assert len((out / "replay-progress.jsonl").read_text().splitlines()) == 1 + 11
 
     outcome, result = invoke("replay: resumed", *args, "--out", out, "--json", record_path, "--resume")
     assert outcome == "accepted" and "resuming: 11 finished trials" in result.output, explain(outcome, result)
@@ -234,3 +237,31 @@ def test_ctrl_c_stops_a_replay_at_once_and_kill_9_keeps_the_finished_trials(tmp_
             assert child.returncode == 130 and f"interrupted after {len(done)} finished trials" in err
         else:
             assert child.returncode == -signal.SIGKILL
+
+
+def test_records_are_standard_json_with_a_reason_for_every_null():
+    from chatmpc_cli.files import json_text
+
+    text = json_text({"cost": float("inf"), "states": [[0.0, float("-inf")], [float("nan"), 1.0]], "ok": 2})
+    data = json.loads(text, parse_constant=lambda c: pytest.fail(f"non-standard JSON {c}"))
+    assert data["cost"] is None and data["states"] == [[0.0, None], [None, 1.0]] and data["ok"] == 2
+    assert data["null_reasons"] == {"/cost": "Infinity", "/states/0/1": "-Infinity", "/states/1/0": "NaN"}
+
+
+@pytest.mark.slow
+def test_markup_and_escapes_in_typed_lines_and_type_names_are_printed_inert(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    from hostile import GOOD_ENV
+
+    (tmp_path / "m.yaml").write_text(GOOD_ENV.replace("type: vase", 'type: "[/bold]"'), encoding="utf-8")
+    lines = "\x1b[2J[red]Keep[/red] away\n/env m.yaml\n/set [/bold]=0.3\n/gamma\n/quit\n"
+    outcome, result = invoke("terminal: markup and escapes, through chat", "chat", "--env", "A", "--out", "o",
+                             input=lines)
+    assert outcome == "accepted", explain(outcome, result)
+    text = result.output
+    assert "\x1b" not in text and "\\x1b[2J[red]Keep[/red] away" in text          # echoed as typed, inert
+    assert "now in environment T" in text and "θ in T: [/bold]=0.3" in text and "min clearance [/bold]" in text
+    (tmp_path / "p.txt").write_text("/set [/bold]=0.2\n")
+    outcome, result = invoke("terminal: markup in types, through replay", "replay", "p.txt", "--env", "m.yaml",
+                             "--out", "o2")
+    assert outcome == "accepted" and "[/bold]=0.2" in result.output, explain(outcome, result)

@@ -42,6 +42,9 @@ def replay(
     for path in [out / "report.md", out / PROGRESS_NAME] + _picture_files(out, visited):
         check_out_file("--out", path, streams=False)
     check_out_file("--json", json_path)
+    if not resume and (out / PROGRESS_NAME).exists():
+        fail(f"{out / PROGRESS_NAME} holds the finished trials of an interrupted replay: add --resume to carry "
+             "on, or remove the file to start afresh")
     header = fingerprint(Path(prompts).resolve(), [e.source for e in environments], theta0, model)
     needs_model = any(line.command is None for line in lines)        # commands alone need no sentence model
     interpreter = _interpreter(environments[0].types, model) if needs_model else None
