@@ -206,3 +206,24 @@ def test_extreme_environments_within_the_limits_run_and_give_standard_json(start
     assert episode.steps <= 30
     json.loads(json_text(episode.to_dict()), parse_constant=lambda c: pytest.fail(f"non-standard JSON {c}"))
     record("environments: extreme within limits, through the control loop", "accepted")
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_a_long_run_at_once_and_writes_nothing_half_done(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    (tmp_path / "long.yaml").write_text(GOOD_ENV + "controller: {horizon: 100, max_steps: 1000, u_max: 0.01}\n")
+    child = subprocess.Popen([sys.executable, "-m", "chatmpc_cli", "run", "--env", "long.yaml", "--out", "o",
+                              "--json", "r.json"], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+    time.sleep(6)                                        # start-up, then well into the episode
+    child.send_signal(signal.SIGINT)
+    sent = time.monotonic()
+    _, err = child.communicate(timeout=60)
+    record("environments: Ctrl-C in a long run", "interrupted" if child.returncode == 130 else "messy")
+    assert child.returncode == 130 and "interrupted" in err and "Traceback" not in err, err
+    assert time.monotonic() - sent < 10
+    assert not (tmp_path / "r.json").exists() and not list(tmp_path.glob("**/*.tmp"))

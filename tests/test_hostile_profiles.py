@@ -142,3 +142,17 @@ def test_a_profile_with_a_bom_resumes_in_the_chat(tmp_path):
     assert outcome == "accepted", explain(outcome, result)
     assert "resumed profile" in result.output and "θ in A: vase=0.2  toy=0.4" in result.output
     assert not list(tmp_path.glob("*.bak-*")) and read_profile(path).history[-1].kind == "start"
+
+
+def test_a_corrupt_symlinked_profile_is_moved_aside_at_its_target_and_the_link_kept(tmp_path):
+    real = tmp_path / "store" / "me.json"
+    real.parent.mkdir()
+    real.write_text("{broken")
+    link = tmp_path / "me.json"
+    link.symlink_to(real)
+    session, remarks = open_session(ENV_A, link, out=tmp_path)
+    session.set_gamma("vase", 0.3)
+    assert link.is_symlink() and os.readlink(link) == str(real)
+    assert [p.read_text() for p in real.parent.glob("me.json.bak-*")] == ["{broken"]
+    assert read_profile(real).theta["vase"] == 0.3 and "moved it to" in remarks[0]
+    record("profiles: named", "moved aside")

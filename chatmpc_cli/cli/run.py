@@ -7,8 +7,8 @@ from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, UsageError, check_out_file, check_out_folder, fail, load_env, \
-    parse_gamma_options, report_console, run_with_progress, summary_table, write_failed, write_json
+from .common import DEFAULT_OUT, ENV_HELP, UsageError, check_out_file, check_out_folder, err_console, fail, \
+    load_env, parse_gamma_options, report_console, run_with_progress, summary_table, write_failed, write_json
 
 
 def run(
@@ -35,7 +35,11 @@ def run(
     check_out_folder("--out", out)
     picture = check_out_file("--out", Path(out) / f"run-{slug(environment.name)}.png", streams=False)
     check_out_file("--json", json_path)
-    episode = run_with_progress(environment, gammas, label="Running")
+    try:
+        episode = run_with_progress(environment, gammas, label="Running")
+    except KeyboardInterrupt:
+        err_console.print("interrupted: the episode was stopped before its end; nothing was written")
+        raise typer.Exit(130) from None
     from ..render import plot_map
 
     say = report_console(json_path)
