@@ -72,8 +72,8 @@ def test_kill_9_during_profile_saves_leaves_the_old_or_the_new_profile(tmp_path)
         leftovers += len(list(tmp_path.glob(".profile.json.*.tmp")))
         record("kill -9 mid-save", "accepted")
     assert entries > kills                                            # the saver got far each time
-    assert cleaned == leftovers                                       # every temporary left was cleaned next start
-    assert clean_start(path) == leftovers - cleaned == 0
+    cleaned += clean_start(path)                                      # as the next start would, after the last kill
+    assert cleaned == leftovers and not list(tmp_path.glob(".*.tmp"))  # every temporary left was cleaned
     print(f"{kills} kills: {entries} saves survived, {leftovers} temporary files left by kills, all cleaned")
 
 
