@@ -15,12 +15,14 @@ from typing import Any, Mapping
 import numpy as np
 import yaml
 
+from .fields import (  # noqa: F401  (ConfigError and the limits are part of this module's interface)
+    DT_RANGE, MAX_ALIASES, MAX_BARRIER_ROWS, MAX_COORDINATE, MAX_FILE_BYTES, MAX_HORIZON, MAX_NAME_CHARS,
+    MAX_OBSTACLES, MAX_SPEED, MAX_STEPS, MAX_U, MAX_UPDATE_CONSTANT, MIN_HORIZON, MIN_INPUT_WEIGHT, WEIGHT_RANGE,
+    ConfigError, _key, _kind, _Loader, _Validator,
+)
+from .files import NotRegularFile, read_input, reason
 from .resources import data_path
 from .theta import gamma_problem
-
-
-class ConfigError(ValueError):
-    """An input file or value is wrong; the message says where and why."""
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,7 @@ class Environment:
 
 DEFAULT_GAMMA = 0.4
 DEFAULT_UPDATE_CONSTANT = 2.0
+
 _TOP_KEYS = {"name", "start", "goal", "obstacles", "controller", "personalization"}
 _REQUIRED = ("start", "goal", "obstacles")
 _OBSTACLE_KEYS = {"type", "position", "margin", "aliases"}
@@ -103,16 +106,23 @@ def shipped_environments() -> dict[str, Path]:
 def resolve_environment(name_or_path: str | Path) -> Path:
     """Map ``A`` (or ``a``) to the shipped ``environments/A.yaml``; anything else is a path."""
     text = str(name_or_path)
+    text_shown = text if len(text) <= 80 else text[:50] + "..." + text[-27:]     # named in errors below
     shipped = shipped_environments()
     by_name = {n.casefold(): p for n, p in shipped.items()}
-    if text.casefold() in by_name and not Path(text).exists():     # a, A, b, B
-        return by_name[text.casefold()]
-    path = Path(text).expanduser()
-    if not path.exists():
-        names = ", ".join(shipped) or "none"
-        raise ConfigError(f"{text}: no such environment file (shipped environments: {names})")
-    if path.is_dir():
-        raise ConfigError(f"{text}: is a folder, not an environment file")
+    try:
+        if text.casefold() in by_name and not Path(text).exists():     # a, A, b, B
+            return by_name[text.casefold()]
+        path = Path(text).expanduser()
+        if not path.exists():
+            names = ", ".join(shipped) or "none"
+            raise ConfigError(f"{text_shown}: no such environment file (shipped environments: {names})")
+        if path.is_dir():
+            raise ConfigError(f"{text_shown}: is a folder, not an environment file")
+    except ConfigError:
+        raise
+    except (OSError, ValueError) as exc:        # a name too long, a NUL in it
+        why = reason(exc) if isinstance(exc, OSError) else str(exc)
+        raise ConfigError(f"{text_shown}: cannot be used as an environment file ({why})") from None
     return path
 
 
@@ -120,18 +130,22 @@ def load_environment(name_or_path: str | Path) -> Environment:
     """Read and validate an environment file; raise ConfigError naming file and field."""
     path = resolve_environment(name_or_path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_input(path, MAX_FILE_BYTES, "an environment file").decode("utf-8-sig")
     except UnicodeDecodeError:
         raise ConfigError(f"{path}: not a UTF-8 text file") from None
+    except NotRegularFile as exc:
+        raise ConfigError(str(exc)) from None
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        raise ConfigError(f"{path}: cannot be read ({reason(exc)})") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or "invalid syntax"
         raise ConfigError(f"{path}: malformed YAML{where}: {problem}") from None
+    except RecursionError:
+        raise ConfigError(f"{path}: nested too deeply to be an environment file") from None
     return parse_environment(data, source=str(path), default_name=path.stem)
 
 
@@ -145,28 +159,33 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
     name = data.get("name", default_name)
     if not isinstance(name, (str, int, float)) or isinstance(name, bool) or not str(name).strip():
         v.fail("name", "must be a non-empty string")
-    start = v.vector("start", data["start"], 4)
-    goal = v.vector("goal", data["goal"], 2)
+    name = v.word("name", str(name), "a non-empty string")
+    start = v.vector("start", data["start"], 4, (MAX_COORDINATE,) * 2 + (MAX_SPEED,) * 2)
+    goal = v.vector("goal", data["goal"], 2, MAX_COORDINATE)
 
     raw_obstacles = data["obstacles"]
     if not isinstance(raw_obstacles, list) or not raw_obstacles:
         v.fail("obstacles", f"must be a non-empty list of obstacles; got {_kind(raw_obstacles)}")
+    if len(raw_obstacles) > MAX_OBSTACLES:
+        v.fail("obstacles", f"at most {MAX_OBSTACLES} obstacles; got {len(raw_obstacles)}")
     obstacles = []
     for j, raw in enumerate(raw_obstacles):
         where = f"obstacles[{j}]"
         if not isinstance(raw, dict):
             v.fail(where, f"must be a mapping with keys type, position, margin; got {_kind(raw)}")
         v.keys(where, raw, _OBSTACLE_KEYS, ("type", "position"))
-        otype = raw["type"]
-        if not isinstance(otype, str) or not otype.strip():
-            v.fail(f"{where}.type", f"must be a non-empty word such as vase or toy; got {_kind(otype)}")
-        position = v.vector(f"{where}.position", raw["position"], 2)
-        margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True)
+        otype = v.word(f"{where}.type", raw["type"], "a non-empty word such as vase or toy")
+        position = v.vector(f"{where}.position", raw["position"], 2, MAX_COORDINATE)
+        margin = v.number(f"{where}.margin", raw.get("margin", 0.5), positive=True, limit=MAX_COORDINATE)
         aliases = _aliases(v, f"{where}.aliases", raw.get("aliases", []))
-        obstacles.append(Obstacle(" ".join(otype.split()), (position[0], position[1]), margin, aliases))
+        obstacles.append(Obstacle(otype, (position[0], position[1]), margin, aliases))
     _check_aliases(v, obstacles)
 
     controller = _controller(v, data.get("controller"))
+    rows = len(obstacles) * controller.horizon
+    if rows > MAX_BARRIER_ROWS:
+        v.fail("controller.horizon", f"{len(obstacles)} obstacles x horizon {controller.horizon} = {rows} "
+               f"barrier rows; at most {MAX_BARRIER_ROWS} (fewer obstacles or a shorter horizon)")
     types = tuple(dict.fromkeys(o.type for o in obstacles))
     gamma0, update_constant = _personalization(v, data.get("personalization"), types)
 
@@ -180,7 +199,7 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
                     f"margin {obstacle.margin:g})",
                 )
     return Environment(
-        name=str(name).strip(),
+        name=name,
         start=tuple(start),
         goal=tuple(goal),
         obstacles=tuple(obstacles),
@@ -194,11 +213,9 @@ def parse_environment(data: Any, source: str = "<memory>", default_name: str = "
 def _aliases(v: "_Validator", where: str, raw: Any) -> tuple[str, ...]:
     if not isinstance(raw, list):
         v.fail(where, f"must be a list of words such as [kitty, kitten]; got {_kind(raw)}")
-    out = []
-    for i, alias in enumerate(raw):
-        if not isinstance(alias, str) or not alias.strip():
-            v.fail(f"{where}[{i}]", f"must be a non-empty word; got {_kind(alias)}")
-        out.append(" ".join(alias.split()))
+    if len(raw) > MAX_ALIASES:
+        v.fail(where, f"at most {MAX_ALIASES} aliases; got {len(raw)}")
+    out = [v.word(f"{where}[{i}]", alias, "a non-empty word") for i, alias in enumerate(raw)]
     return tuple(dict.fromkeys(out))
 
 
@@ -227,17 +244,33 @@ def _controller(v: "_Validator", raw: Any) -> ControllerConfig:
         if key not in raw:
             values[key] = default
         elif key in ("Q", "R", "P"):
-            vec = v.vector(where, raw[key], len(default))
+            vec = v.vector(where, raw[key], len(default), WEIGHT_RANGE[1])
             if any(x < 0 for x in vec):
                 v.fail(where, "weights must be non-negative")
-            if key == "R" and any(x <= 0 for x in vec):
-                v.fail(where, "input weights must be positive")
+            if key == "R" and any(x < MIN_INPUT_WEIGHT for x in vec):
+                v.fail(where, f"input weights must be at least {MIN_INPUT_WEIGHT:g}")
             values[key] = tuple(vec)
-        elif key in ("horizon", "max_steps"):
-            values[key] = v.integer(where, raw[key], minimum=1)
         else:
-            values[key] = v.number(where, raw[key], positive=True)
+            values[key] = _setting(v, key, raw[key])
     return ControllerConfig(**values)
+
+
+def _setting(v: "_Validator", key: str, value: Any):
+    where = f"controller.{key}"
+    if key == "horizon":
+        if v.integer(where, value, 1, MAX_HORIZON) < MIN_HORIZON:
+            v.fail(where, f"must be at least {MIN_HORIZON}: with a horizon of one step the terminal "
+                          "weight on velocity keeps the robot from accelerating and it never reaches the goal")
+        return int(value)
+    if key == "max_steps":
+        return v.integer(where, value, 1, MAX_STEPS)
+    if key == "dt":
+        dt = v.number(where, value, positive=True, limit=DT_RANGE[1])
+        if dt < DT_RANGE[0]:
+            v.fail(where, f"must be at least {DT_RANGE[0]:g} s; got {dt:g}")
+        return dt
+    limit = MAX_U if key == "u_max" else MAX_COORDINATE
+    return v.number(where, value, positive=True, limit=limit)
 
 
 def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
@@ -252,7 +285,7 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         if isinstance(value, dict):
             unknown = [k for k in value if k not in types]
             if unknown:
-                v.fail(f"{where}.{unknown[0]}", f"no obstacle of this type; types are {', '.join(types)}")
+                v.fail(f"{where}.{_key(unknown[0])}", f"no obstacle of this type; types are {', '.join(types)}")
             out = {}
             for t in types:
                 out[t] = check(f"{where}.{t}", value.get(t, default))
@@ -268,7 +301,7 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         return g
 
     def d_check(where, value):
-        d = v.number(where, value, positive=True)
+        d = v.number(where, value, positive=True, limit=MAX_UPDATE_CONSTANT)
         if d <= 1:
             v.fail(where, f"the update constant d must be above 1 (gamma is multiplied or divided by it); got {d:g}")
         return d
@@ -276,66 +309,3 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
     return per_type("gamma0", DEFAULT_GAMMA, gamma_check), per_type(
         "update_constant", DEFAULT_UPDATE_CONSTANT, d_check
     )
-
-
-class _Validator:
-    def __init__(self, source: str):
-        self.source = source
-
-    def fail(self, where: str, what: str):
-        field_part = f"field '{where}': " if where else ""
-        raise ConfigError(f"{self.source}: {field_part}{what}")
-
-    def keys(self, where: str, data: dict, allowed: set, required: tuple):
-        for key in data:
-            if key not in allowed:
-                inside = f" in {where}" if where else ""
-                self.fail(
-                    f"{where}.{key}" if where else str(key),
-                    f"unknown key{inside}; expected one of {', '.join(sorted(allowed))}",
-                )
-        for key in required:
-            if key not in data:
-                self.fail(f"{where}.{key}" if where else key, "is missing")
-
-    def number(self, where: str, value: Any, positive: bool = False) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(where, f"must be a number; got {_kind(value)}")
-        value = float(value)
-        if not math.isfinite(value):
-            self.fail(where, f"must be finite; got {value}")
-        if positive and value <= 0:
-            self.fail(where, f"must be positive; got {value:g}")
-        return value
-
-    def integer(self, where: str, value: Any, minimum: int) -> int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            if isinstance(value, float) and value.is_integer():
-                value = int(value)
-            else:
-                self.fail(where, f"must be a whole number; got {_kind(value)}")
-        if value < minimum:
-            self.fail(where, f"must be at least {minimum}; got {value}")
-        return value
-
-    def vector(self, where: str, value: Any, length: int) -> list[float]:
-        if not isinstance(value, (list, tuple)):
-            self.fail(where, f"must be a list of {length} numbers; got {_kind(value)}")
-        if len(value) != length:
-            self.fail(where, f"must have {length} numbers; got {len(value)}")
-        return [self.number(f"{where}[{i}]", x) for i, x in enumerate(value)]
-
-
-def _kind(value: Any) -> str:
-    if value is None:
-        return "nothing"
-    if isinstance(value, bool):
-        return f"{value!r} (a boolean)"
-    if isinstance(value, str):
-        shown = value if len(value) <= 30 else value[:27] + "..."
-        return f"{shown!r} (text)"
-    if isinstance(value, (list, tuple)):
-        return f"a list of {len(value)}"
-    if isinstance(value, dict):
-        return "a mapping"
-    return repr(value)

@@ -8,8 +8,9 @@ from typing import List, Optional
 import typer
 
 from ..theta import BOUNDS_TEXT
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, console, err_console, fail, import_controller, \
-    load_env, parse_gamma_options, relative, run_with_progress, summary_table, write_json
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, check_out_file, check_out_folder, err_console, \
+    fail, import_controller, load_env, parse_gamma_options, relative, report_console, run_with_progress, \
+    summary_table, write_failed, write_json
 
 
 def run(
@@ -20,8 +21,9 @@ def run(
              "once per type."
     ),
     out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for the picture."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH",
-                                             help="Also write the episode record as JSON here."),
+    json_path: Optional[Path] = typer.Option(
+        None, "--json", metavar="PATH", help="Also write the episode record as JSON here ('-': standard output, "
+        "the summary then goes to standard error)."),
     strict: bool = typer.Option(False, "--strict", help="Exit with status 1 when the robot does not reach the goal."),
 ) -> None:
     """Run one episode from start to goal and draw it.
@@ -34,22 +36,48 @@ def run(
     environment = load_env(env)
     import_controller()
     from ..episode import gamma_for
+    from ..pictures import run_picture_path
 
     try:
         gammas = gamma_for(environment, parse_gamma_options(gamma, environment.types))
     except (UsageError, ConfigError) as exc:
         fail(str(exc))
-    episode = run_with_progress(environment, gammas, label="Running")
-    from ..pictures import draw_run
-
-    picture = draw_run(environment, episode, Path(out))
-    console.print(summary_table(environment, episode))
-    console.print(f"picture: {relative(picture)}")
-    if json_path is not None:
-        write_json(json_path, episode.to_dict())
-        console.print(f"record:  {relative(json_path)}")
+    check_out_folder("--out", out)
+    picture = check_out_file("--out", run_picture_path(Path(out), environment, gammas), streams=False)
+    check_out_file("--json", json_path)
+    try:
+        episode = run_with_progress(environment, gammas, label="Running")
+    except KeyboardInterrupt:
+        err_console.print("interrupted: the episode was stopped before its end; nothing was written")
+        raise typer.Exit(130) from None
+    failed = _report(environment, episode, picture, json_path)
     if not episode.reached_goal:
         err_console.print(f"[bold red]goal not reached[/] within max_steps ({episode.steps} steps)"
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
-        if strict:
-            raise typer.Exit(1)
+    if failed:
+        fail("; ".join(failed), code=1)
+    if strict and not episode.reached_goal:
+        raise typer.Exit(1)
+
+
+def _report(environment, episode, picture: Path, json_path: Optional[Path]) -> list[str]:
+    """Write the record and the picture, print the summary and what was written; return what failed."""
+    from ..pictures import draw_run
+
+    say = report_console(json_path)
+    failed, written = [], []
+    if json_path is not None:
+        try:
+            write_json(json_path, episode.to_dict())
+            written.append(f"record:  {relative(json_path)}")
+        except OSError as exc:
+            failed.append(write_failed("--json", json_path, exc))
+    try:
+        draw_run(environment, episode, picture.parent, path=picture)
+        written.insert(0, f"picture: {relative(picture)}")
+    except OSError as exc:
+        failed.append(write_failed("picture", picture, exc))
+    say.print(summary_table(environment, episode))
+    for line in written:
+        say.print(line)
+    return failed
