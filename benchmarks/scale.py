@@ -1,0 +1,235 @@
+"""Controller speed as the room fills up: random clutter, ours against IPOPT.
+
+    python benchmarks/scale.py [--quick] [--seeds 3] [--json PATH] [--plot PATH]
+
+Every cell of the grid J obstacles x horizon N (J in 2, 5, 10, 20, 40 and N in
+8, 16, 32; ``--quick``: J in 2, 5 and N = 8, one seed) is measured on
+``--seeds`` random environments.  Each is clutter of J obstacles (margin 0.3,
+gamma 0.3 for every one) between the start (-L, -L), L = max(6, 1.3 sqrt J),
+and the goal (0, 0), none closer than 0.5 to the margin of the start or the
+goal.  For every environment both controllers are built once (untimed; our
+construction time is reported apart) and run the same closed loop:
+
+1. ours, the first episode of the fresh controller ("first"),
+2. the exact NMPC on CasADi + IPOPT (``reference_casadi.py``, warm-started),
+3. ours again, the controller's second episode ("ours").
+
+Reported per cell, over all steps of all seeds, in ms per step: median, p90
+and max of ours and of IPOPT, the ratios ours / IPOPT of the medians and of
+the p90s, the first episode's median / p90 / max, and the largest step of
+either episode of ours as a multiple of IPOPT's median.  The closed loops are
+compared: positions within 1e-3 at every step, the same number of steps, no
+barrier violation on either side; any difference is listed under the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+_HERE = Path(__file__).resolve().parent
+for _p in (str(_HERE.parent), str(_HERE)):
+    if _p not in sys.path:
+        sys.path.insert(0, _p)
+
+from chatmpc_cli.environment import parse_environment  # noqa: E402
+
+GRID_J = (2, 5, 10, 20, 40)
+GRID_N = (8, 16, 32)
+MARGIN = 0.3
+GAMMA = 0.3
+CLEAR = 0.5            # no obstacle margin within this of the start or the goal
+MAX_STEPS = 120
+POSITION_TOLERANCE = 1e-3
+
+
+def clutter(J: int, N: int, seed: int):
+    """J obstacles (margin 0.3) scattered between the start (-L, -L) and the goal (0, 0)."""
+    rng = np.random.default_rng([J, N, seed])
+    L = max(6.0, 1.3 * np.sqrt(J))
+    start, goal = np.array([-L, -L]), np.zeros(2)
+    obstacles = []
+    while len(obstacles) < J:
+        p = rng.uniform(-L - 0.5, 0.5, 2)
+        if min(np.linalg.norm(p - start), np.linalg.norm(p - goal)) > MARGIN + CLEAR:
+            obstacles.append({"type": "obstacle", "position": [float(p[0]), float(p[1])], "margin": MARGIN})
+    data = {
+        "name": f"clutter J={J} N={N} seed={seed}",
+        "start": [-L, -L, 0.0, 0.0],
+        "goal": [0.0, 0.0],
+        "obstacles": obstacles,
+        "controller": {"horizon": N, "max_steps": MAX_STEPS},
+        "personalization": {"gamma0": GAMMA},
+    }
+    return parse_environment(data, source="<clutter>")
+
+
+def run_environment(env) -> dict:
+    """Both controllers built once; ours first (fresh), IPOPT, ours again."""
+    from reference_casadi import ReferenceController, barrier_violations, run_reference_episode
+
+    from chatmpc_cli.controller import Controller
+    from chatmpc_cli.episode import run_episode
+
+    gamma = {"obstacle": GAMMA}
+    gamma_vec = env.gamma_vector(gamma)
+    reference = ReferenceController(env)
+    t0 = time.perf_counter()
+    ours = Controller(env)
+    build = time.perf_counter() - t0
+    first = run_episode(env, gamma, controller=ours)
+    ref = run_reference_episode(env, gamma, controller=reference)
+    second = run_episode(env, gamma, controller=ours)
+    out = {"build_seconds": build, "ipopt": ref["step_seconds"], "ipopt_steps": ref["steps"],
+           "ipopt_violations": ref["barrier_violations"], "differences": []}
+    for label, episode in (("first", first), ("ours", second)):
+        out[label] = episode.step_seconds
+        out[f"{label}_iterations"] = episode.iterations
+        note = _compare(episode, ref, barrier_violations(env, episode.states, gamma_vec))
+        if note:
+            out["differences"].append(f"{env.name}, {label} episode: {note}")
+    if ref["barrier_violations"]:
+        out["differences"].append(f"{env.name}: IPOPT {ref['barrier_violations']} violations")
+    return out
+
+
+def _compare(episode, ref: dict, violations: int) -> str:
+    notes = []
+    if episode.steps != ref["steps"]:
+        notes.append(f"{episode.steps} steps against IPOPT's {ref['steps']}")
+    common = min(len(episode.states), len(ref["states"]))
+    gap = float(np.max(np.linalg.norm(episode.states[:common, :2] - ref["states"][:common, :2], axis=1)))
+    if gap > POSITION_TOLERANCE:
+        notes.append(f"positions differ by up to {gap:.1e}")
+    if violations:
+        notes.append(f"{violations} barrier violations")
+    if not episode.reached_goal:
+        notes.append("goal not reached")
+    if notes:
+        notes.append(f"closed-loop cost {episode.cost:.2f}, IPOPT's {ref['cost']:.2f}")
+    return "; ".join(notes)
+
+
+def _stats(seconds) -> dict:
+    ms = 1e3 * np.concatenate([np.asarray(s, float) for s in seconds])
+    return {"median": float(np.median(ms)), "p90": float(np.percentile(ms, 90)), "max": float(np.max(ms)),
+            "steps": int(ms.size)}
+
+
+def run_cell(J: int, N: int, seeds: int) -> dict:
+    runs = [run_environment(clutter(J, N, seed)) for seed in range(seeds)]
+    cell = {"J": J, "N": N, "seeds": seeds}
+    for key in ("ours", "first", "ipopt"):
+        cell[key] = _stats([r[key] for r in runs])
+    ipopt, ours, first = cell["ipopt"], cell["ours"], cell["first"]
+    cell["ratio_median"] = ours["median"] / ipopt["median"]
+    cell["ratio_p90"] = ours["p90"] / ipopt["p90"]
+    cell["first_ratio_median"] = first["median"] / ipopt["median"]
+    cell["first_ratio_p90"] = first["p90"] / ipopt["p90"]
+    cell["worst_over_ipopt_median"] = max(ours["max"], first["max"]) / ipopt["median"]
+    iterations = np.concatenate([r[k] for r in runs for k in ("first_iterations", "ours_iterations")])
+    cell["scp_iterations_max"] = int(iterations.max())
+    cell["build_ms_max"] = 1e3 * max(r["build_seconds"] for r in runs)
+    cell["differences"] = [d for r in runs for d in r["differences"]]
+    return cell
+
+
+def meets_targets(cell: dict) -> bool:
+    """ours <= 0.2 of IPOPT in median and p90 (first episode too), no step over 2x IPOPT's median."""
+    return (max(cell["ratio_median"], cell["ratio_p90"], cell["first_ratio_median"], cell["first_ratio_p90"]) <= 0.2
+            and cell["worst_over_ipopt_median"] <= 2.0 and not cell["differences"])
+
+
+def print_table(report: dict) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console() if sys.stdout.isatty() else Console(width=200)
+    table = Table(title="ms per step on random clutter: ours (second episode), first episode, IPOPT")
+    for column in ("J", "N", "steps", "ours med/p90/max", "IPOPT med/p90/max", "ratio med", "ratio p90",
+                   "first med/p90/max", "first ratio med/p90", "worst / IPOPT med", "SCP it max",
+                   "build ms", "targets"):
+        table.add_column(column, justify="right")
+    for c in report["cells"]:
+        o, f, i = c["ours"], c["first"], c["ipopt"]
+        table.add_row(
+            str(c["J"]), str(c["N"]), str(i["steps"]),
+            f"{o['median']:.2f}/{o['p90']:.2f}/{o['max']:.1f}",
+            f"{i['median']:.2f}/{i['p90']:.2f}/{i['max']:.1f}",
+            f"{c['ratio_median']:.3f}", f"{c['ratio_p90']:.3f}",
+            f"{f['median']:.2f}/{f['p90']:.2f}/{f['max']:.1f}",
+            f"{c['first_ratio_median']:.3f}/{c['first_ratio_p90']:.3f}",
+            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]), f"{c['build_ms_max']:.0f}",
+            "[green]met[/]" if meets_targets(c) else "[red]missed[/]",
+        )
+    console.print(table)
+    console.print(f"{report['seeds']} seeds per cell; build ms: our construction, the largest over seeds "
+                  "(IPOPT's build and ours are both outside the step times).")
+    for c in report["cells"]:
+        for d in c["differences"]:
+            console.print(f"[yellow]differs[/]: {d}")
+
+
+def plot(report: dict, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    Ns = sorted({c["N"] for c in report["cells"]})
+    fig, axes = plt.subplots(1, len(Ns), figsize=(4.6 * len(Ns), 4.2), squeeze=False, sharey=True)
+    for ax, N in zip(axes[0], Ns):
+        cells = [c for c in report["cells"] if c["N"] == N]
+        J = [c["J"] for c in cells]
+        for key, label, colour in (("ours", "ours", "tab:blue"), ("first", "ours, first episode", "tab:green"),
+                                   ("ipopt", "IPOPT", "tab:red")):
+            ax.plot(J, [c[key]["median"] for c in cells], "o-", color=colour, label=f"{label}, median")
+            ax.plot(J, [c[key]["p90"] for c in cells], "s--", color=colour, alpha=0.7, label=f"{label}, p90")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(J, [str(j) for j in J])
+        ax.set_title(f"horizon N = {N}")
+        ax.set_xlabel("obstacles J")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("ms per step")
+    axes[0][-1].legend(fontsize=8, loc="upper left")
+    fig.suptitle("MPC-CBF step time on random clutter: ours (SCP on Clarabel) and exact NMPC (IPOPT)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="J in 2, 5 and N = 8, one seed")
+    ap.add_argument("--seeds", type=int, help="environments per cell (default 3, 1 with --quick)")
+    ap.add_argument("--json", type=Path, help="write the table as JSON to this file")
+    ap.add_argument("--plot", type=Path, default=Path("scale.png"), help="PNG plot (default scale.png)")
+    args = ap.parse_args(argv)
+    try:
+        import casadi  # noqa: F401
+    except ImportError:
+        print("the reference needs CasADi: pip install '.[bench]'", file=sys.stderr)
+        return 2
+    seeds = args.seeds or (1 if args.quick else 3)
+    grid = [(J, N) for N in ((8,) if args.quick else GRID_N) for J in ((2, 5) if args.quick else GRID_J)]
+    t0 = time.perf_counter()
+    cells = [run_cell(J, N, seeds) for J, N in grid]
+    report = {"seeds": seeds, "cells": cells, "wall_seconds": time.perf_counter() - t0}
+    print_table(report)
+    print(f"plot: {plot(report, args.plot)}; {report['wall_seconds']:.0f} s")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
