@@ -64,7 +64,8 @@ def test_h_stays_nonnegative_at_every_step(case):
 
 
 def test_head_on_approach_with_gamma_one_reports_the_violation():
-    """Straight at an obstacle with gamma = 1: braking starts too late and is reported."""
+    """Straight at an obstacle with gamma = 1: once it is within the horizon no input keeps the
+    barrier's decay, and the controller says so, before the closest approach, instead of passing silently."""
     env = parse_environment(
         {"start": [0, -6, 0, 0], "goal": [0, 0], "obstacles": [{"type": "vase", "position": [0, -2], "margin": 1.0}],
          "controller": {"max_steps": 40}},
@@ -72,8 +73,8 @@ def test_head_on_approach_with_gamma_one_reports_the_violation():
     )
     episode = run_episode(env, {"vase": 1.0})
     h = env.obstacles[0].h(episode.states[:, :2])
-    assert h.min() < 0
-    first_inside = int(np.argmax(h < 0))
-    assert episode.violation[:first_inside].max() > VIOLATION_TOLERANCE
+    closest = int(np.argmin(h))
+    assert h[closest] < 1e-3                                   # it comes to the margin
+    assert episode.violation[:closest].max() > VIOLATION_TOLERANCE
     careful = run_episode(env, {"vase": 0.4})
     assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.barrier_violations == 0

@@ -1,0 +1,185 @@
+"""The convexified subproblem handed to Clarabel directly, in sparse (multiple-shooting) form.
+
+The decision is z = [U; X; s]: the inputs u(k..k+N-1), the predicted states
+x(k+1..k+N) and, when softened, one slack per barrier row.  Clarabel solves
+
+    min 1/2 z' P z + q' z   s.t.  A z + s_K = b,  s_K in K,
+
+and here
+
+    cost      P, q: the diagonal weights Q, R, P of J on X and U (+ the L1 penalty on s),
+    dynamics  x(k+1) - B u(k) = A x(k),  x(k+i+1) - A x(k+i) - B u(k+i) = 0      (zero cone),
+    box       u <= u_max, -u <= u_max, -s <= 0                                   (non-negative cone),
+    barrier   (n' (p(k+i+1) - c_j) + s_r,  sqrt(gamma_j) R_j,  sqrt(1 - gamma_j) (p(k+i) - c_j))
+              in the second-order cone of dimension 4, one per row (see subproblem.py).
+
+Each barrier row touches four entries of A, so the KKT system Clarabel factors
+stays sparse however many rows and steps there are.  The sparsity pattern
+depends only on the rows' horizon steps (and on softening): a Clarabel solver is
+set up once per pattern and kept; later solves with the same pattern only
+update the values of A, b and q.  No modelling layer is involved.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from .prediction import Prediction
+from .subproblem import CLARABEL_TOLERANCES, SLACK_PENALTY, BarrierRows
+
+KEPT_PATTERNS = 32          # solvers kept, most recently used first
+
+
+@dataclass
+class _Pattern:
+    """One sparsity pattern: its Clarabel solver and where the barrier rows' values go."""
+
+    solver: object
+    row_slots: np.ndarray    # positions of the cones' entries in A's CSC data
+    b_slots: np.ndarray      # positions in b of the dynamics' right side and the cones' entries
+
+
+class ClarabelSubproblem:
+    """Assemble the subproblem for Clarabel and solve it, reusing one solver per pattern."""
+
+    backend = "direct"
+
+    def __init__(self, pred: Prediction):
+        import clarabel
+
+        self._clarabel = clarabel
+        self.pred = pred
+        N = self.N = pred.N
+        self.n = 6 * N                                          # [U; X] without slack
+        self.settings = {}
+        for soft in (False, True):
+            settings = self.settings[soft] = clarabel.DefaultSettings()
+            settings.verbose = False
+            settings.presolve_enable = False                    # keeps the data updatable
+            # refinement doubles the time of these small, well-scaled systems; the
+            # softened problem keeps it, since its slack must be accurate
+            settings.iterative_refinement_enable = soft
+            for name, value in CLARABEL_TOLERANCES.items():
+                setattr(settings, name, value)
+        self._patterns: dict[tuple, _Pattern] = {}
+        self._fixed_entries()
+        weights = np.concatenate([np.tile(pred.R, N), pred.state_weights().reshape(-1)])
+        self.P_diag = 2.0 * weights
+        self.q_fixed = np.concatenate([np.zeros(2 * N), -2.0 * (pred.state_weights() * pred.x_goal).reshape(-1)])
+
+    # ------------------------------------------------------------------ data
+    def _input(self, i):
+        """First column of u(k+i), i = 0..N-1."""
+        return 2 * i
+
+    def _state(self, i):
+        """First column of x(k+i) = [p; v], i = 1..N: its position comes first."""
+        return 2 * self.N + 4 * (i - 1)
+
+    def _fixed_entries(self) -> None:
+        """Entries of A for the dynamics and the box, which never change."""
+        N, A, B = self.N, self.pred.A, self.pred.B
+        rows, cols, vals = [], [], []
+
+        def block(r0, c0, M, sign=1.0):
+            r, c = np.nonzero(M)
+            rows.extend(r0 + r), cols.extend(c0 + c), vals.extend(sign * M[r, c])
+
+        for i in range(N):                                      # x(k+i+1) - A x(k+i) - B u(k+i) = 0
+            block(4 * i, self._state(i + 1), np.eye(4))
+            block(4 * i, self._input(i), B, -1.0)
+            if i:
+                block(4 * i, self._state(i), A, -1.0)
+        block(4 * N, 0, np.eye(2 * N))                          # u <= u_max
+        block(6 * N, 0, np.eye(2 * N), -1.0)                    # -u <= u_max
+        self.fixed = (np.array(rows), np.array(cols), np.array(vals, float))
+        self.b_box = np.full(4 * N, self.pred.u_max)
+
+    def _row_pattern(self, steps: np.ndarray, soft: bool, first_row: int):
+        """Rows and columns of the barrier cones' entries in A, in the order of _row_values."""
+        C = len(steps)
+        r0 = first_row + 4 * np.arange(C)
+        p_next, p_now = self._state(steps + 1), self._state(steps)
+        rows, cols = [r0, r0, r0 + 2, r0 + 3], [p_next, p_next + 1, p_now, p_now + 1]
+        if soft:
+            rows.append(r0), cols.append(self.n + np.arange(C))
+        return np.stack(rows, 1).ravel(), np.stack(cols, 1).ravel()
+
+    @staticmethod
+    def _row_values(rows: BarrierRows, soft: bool):
+        """Values of the cones' entries of A (-n', -sqrt(1 - gamma) I, -1 on the slack) and of b."""
+        root = rows.sqrt_one_minus_gamma
+        values = [-rows.normal[:, 0], -rows.normal[:, 1], -root, -root]
+        if soft:
+            values.append(-np.ones(len(root)))
+        b = np.empty((len(root), 4))
+        b[:, 0] = -np.einsum("rd,rd->r", rows.normal, rows.center)
+        b[:, 1] = rows.radius_term
+        b[:, 2:] = -root[:, None] * rows.center
+        return np.stack(values, 1).ravel(), b.ravel()
+
+    def _cones(self, C: int, soft: bool) -> list:
+        clarabel, N = self._clarabel, self.N
+        cones = [clarabel.ZeroConeT(4 * N), clarabel.NonnegativeConeT(4 * N + (C if soft else 0))]
+        return cones + [clarabel.SecondOrderConeT(4)] * C
+
+    # ---------------------------------------------------------------- solving
+    def solve(self, x: np.ndarray, rows: BarrierRows, soft: bool = False, fresh: bool = False):
+        """(U (N, 2), slack (C,) or None), or None when Clarabel finds no solution."""
+        key = (soft, rows.step.tobytes())
+        pattern = None if fresh else self._patterns.pop(key, None)
+        values, b_rows = self._row_values(rows, soft)
+        b_dynamics = self.pred.A @ x                             # x(k+1) - B u(k) = A x(k)
+        if pattern is None:
+            pattern = self._setup(rows.step, soft, values, b_rows, b_dynamics)
+        else:
+            pattern.solver.update(A=(pattern.row_slots, values),
+                                  b=(pattern.b_slots, np.concatenate([b_dynamics, b_rows])))
+        self._patterns[key] = pattern                            # most recent last
+        if len(self._patterns) > KEPT_PATTERNS:
+            self._patterns.pop(next(iter(self._patterns)))
+        solution = pattern.solver.solve()
+        if str(solution.status) not in ("Solved", "AlmostSolved"):
+            return None
+        z = np.asarray(solution.x)
+        return z[: 2 * self.N].reshape(self.N, 2), (z[self.n :] if soft else None)
+
+    def _setup(self, steps, soft: bool, values, b_rows, b_dynamics) -> "_Pattern":
+        """A Clarabel solver for this pattern, and where the barrier rows' values go in its data."""
+        N, C = self.N, len(steps)
+        n, extra = self.n + (C if soft else 0), (C if soft else 0)
+        fr, fc, fv = self.fixed
+        rr, rc = self._row_pattern(steps, soft, 8 * N + extra)
+        if soft:                                                 # -s <= 0
+            fr = np.concatenate([fr, 8 * N + np.arange(C)])
+            fc = np.concatenate([fc, self.n + np.arange(C)])
+            fv = np.concatenate([fv, -np.ones(C)])
+        r, c = np.concatenate([fr, rr]), np.concatenate([fc, rc])
+        m = 8 * N + extra + 4 * C
+        index = sp.csc_matrix((np.arange(len(r), dtype=float) + 1, (r, c)), shape=(m, n))
+        index.sort_indices()
+        order = index.data.astype(int) - 1                       # CSC entry k holds assembly entry order[k]
+        A = sp.csc_matrix((np.concatenate([fv, values])[order], index.indices, index.indptr), shape=(m, n))
+        slots = np.empty(len(order), int)
+        slots[order] = np.arange(len(order))
+        b = np.concatenate([np.zeros(4 * N), self.b_box, np.zeros(extra), b_rows])
+        b[:4] = b_dynamics
+        q = np.concatenate([self.q_fixed, np.full(extra, SLACK_PENALTY)])
+        P = sp.diags(np.concatenate([self.P_diag, np.zeros(extra)]), format="csc")
+        solver = self._clarabel.DefaultSolver(P, q, A, b, self._cones(C, soft), self.settings[soft])
+        b_slots = np.concatenate([np.arange(4), 8 * N + extra + np.arange(4 * C)])
+        return _Pattern(solver, slots[len(fv):], b_slots)
+
+    def check(self, x: np.ndarray) -> None:
+        """Solve the relaxed problem at x once: its data must be finite and its answer a feasible plan."""
+        if not self.pred.finite:
+            raise ValueError(f"the predicted states overflow with dt = {self.pred.A[0, 2]:g} over "
+                             f"{self.N} steps")
+        out = self.solve(x, BarrierRows.none())
+        if out is None:
+            raise ValueError("Clarabel found no solution of the problem without barrier rows")
+        if np.max(np.abs(out[0])) > self.pred.u_max * (1 + 1e-6):
+            raise ValueError("Clarabel's solution leaves the input box")
