@@ -118,6 +118,8 @@ def summary_table(env, episode, title: str = "Episode"):
         )
     v = episode.barrier_violations
     table.add_row("barrier violations", "[green]0[/]" if v == 0 else f"[red]{v}[/] steps softened")
+    if episode.unconverged_steps:
+        table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped on the SCP iteration cap[/]")
     if episode.steps:
         table.add_row(
             "solve time per step",
@@ -430,7 +432,15 @@ def _replay_line(trial, total: int) -> None:
     )
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A library warning is one line of the terminal, not a source listing."""
+    err_console.print(f"[yellow]warning:[/] {message}", soft_wrap=True, markup=True, highlight=False)
+
+
 def main() -> None:
+    import warnings
+
+    warnings.showwarning = _show_warning
     try:
         app()
     except KeyboardInterrupt:

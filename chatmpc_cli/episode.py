@@ -24,8 +24,9 @@ class Episode:
     inputs: np.ndarray                # u(0..K-1), (K, 2)
     clearance: np.ndarray             # z: distance minus margin, (K+1, obstacles)
     reached_goal: bool
-    violation: np.ndarray             # largest barrier slack per step, (K,)
+    violation: np.ndarray             # largest barrier shortfall of the step's plan, units of h, (K,)
     iterations: np.ndarray            # SCP iterations per step, (K,)
+    converged: np.ndarray             # did the step's SCP converge (not stopped on the cap), (K,)
     step_seconds: np.ndarray          # controller wall time per step, (K,)
     cost: float                       # closed-loop cost sum_k l(x(k+1), u(k))
     wall_seconds: float = 0.0
@@ -43,6 +44,14 @@ class Episode:
     def barrier_violations(self) -> int:
         """Steps at which no safe input existed and the barrier had to be softened."""
         return int(np.sum(self.violation > VIOLATION_TOLERANCE))
+
+    @property
+    def unconverged_steps(self) -> int:
+        """Steps that returned a plan before the SCP converged: on the iteration cap.
+
+        (Steps where the solver gave no answer at all are barrier violations instead.)
+        """
+        return int(np.sum(~self.converged & np.isfinite(self.violation)))
 
     def min_clearance_by_type(self) -> dict[str, float]:
         out: dict[str, float] = {}
@@ -65,6 +74,8 @@ class Episode:
             "barrier_violations": self.barrier_violations,
             "max_violation": float(np.max(self.violation, initial=0.0)),
             "iterations": self.iterations.tolist(),
+            "converged": self.converged.tolist(),
+            "unconverged_steps": self.unconverged_steps,
             "step_solve_seconds": self.step_seconds.tolist(),
             "median_step_seconds": float(np.median(self.step_seconds)) if self.steps else 0.0,
             "closed_loop_cost": self.cost,
@@ -104,7 +115,7 @@ def run_episode(
     Qd, Rd = np.asarray(cfg.Q), np.asarray(cfg.R)
 
     x = np.array(env.start, dtype=float)
-    states, inputs, violation, iterations, seconds = [x], [], [], [], []
+    states, inputs, violation, iterations, converged, seconds = [x], [], [], [], [], []
     cost = 0.0
     reached = bool(np.linalg.norm(x - x_goal) < cfg.goal_tolerance)
     while not reached and len(inputs) < cfg.max_steps:
@@ -116,6 +127,7 @@ def run_episode(
         inputs.append(result.u)
         violation.append(result.violation)
         iterations.append(result.iterations)
+        converged.append(result.converged)
         seconds.append(result.seconds)
         reached = bool(np.linalg.norm(err) < cfg.goal_tolerance)
         if progress is not None:
@@ -133,6 +145,7 @@ def run_episode(
         reached_goal=reached,
         violation=np.array(violation, dtype=float),
         iterations=np.array(iterations, dtype=int),
+        converged=np.array(converged, dtype=bool),
         step_seconds=np.array(seconds, dtype=float),
         cost=cost,
         wall_seconds=time.perf_counter() - t_start,
