@@ -8,7 +8,8 @@ Every cell of the grid J obstacles x horizon N (J in 2, 5, 10, 20, 40 and N in
 gamma 0.3 for every one) between the start (-L, -L), L = max(6, 1.3 sqrt J),
 and the goal (0, 0), none closer than 0.5 to the margin of the start or the
 goal.  For every environment both controllers are built once (untimed; our
-construction time is reported apart) and run the same closed loop:
+construction time is reported apart) and run the same closed loop (one untimed
+run on another environment first keeps the process's first calls out):
 
 1. ours, the first episode of the fresh controller ("first"),
 2. the exact NMPC on CasADi + IPOPT (``reference_casadi.py``, warm-started),
@@ -50,7 +51,7 @@ POSITION_TOLERANCE = 1e-3
 
 def clutter(J: int, N: int, seed: int):
     """J obstacles (margin 0.3) scattered between the start (-L, -L) and the goal (0, 0)."""
-    rng = np.random.default_rng([J, N, seed])
+    rng = np.random.default_rng([J, N, seed % 2**32])
     L = max(6.0, 1.3 * np.sqrt(J))
     start, goal = np.array([-L, -L]), np.zeros(2)
     obstacles = []
@@ -86,10 +87,12 @@ def run_environment(env) -> dict:
     ref = run_reference_episode(env, gamma, controller=reference)
     second = run_episode(env, gamma, controller=ours)
     out = {"build_seconds": build, "ipopt": ref["step_seconds"], "ipopt_steps": ref["steps"],
-           "ipopt_violations": ref["barrier_violations"], "differences": []}
+           "ipopt_violations": ref["barrier_violations"], "differences": [],
+           "stuck": [] if ref["reached_goal"] or first.reached_goal else [env.name]}
     for label, episode in (("first", first), ("ours", second)):
         out[label] = episode.step_seconds
         out[f"{label}_iterations"] = episode.iterations
+        out[f"{label}_unconverged"] = int(np.sum(~np.asarray(getattr(episode, "converged", [True]))))
         note = _compare(episode, ref, barrier_violations(env, episode.states, gamma_vec))
         if note:
             out["differences"].append(f"{env.name}, {label} episode: {note}")
@@ -108,8 +111,8 @@ def _compare(episode, ref: dict, violations: int) -> str:
         notes.append(f"positions differ by up to {gap:.1e}")
     if violations:
         notes.append(f"{violations} barrier violations")
-    if not episode.reached_goal:
-        notes.append("goal not reached")
+    if episode.reached_goal != ref["reached_goal"]:
+        notes.append("goal reached by " + ("ours" if episode.reached_goal else "IPOPT") + " only")
     if notes:
         notes.append(f"closed-loop cost {episode.cost:.2f}, IPOPT's {ref['cost']:.2f}")
     return "; ".join(notes)
@@ -134,6 +137,8 @@ def run_cell(J: int, N: int, seeds: int) -> dict:
     cell["worst_over_ipopt_median"] = max(ours["max"], first["max"]) / ipopt["median"]
     iterations = np.concatenate([r[k] for r in runs for k in ("first_iterations", "ours_iterations")])
     cell["scp_iterations_max"] = int(iterations.max())
+    cell["unconverged_steps"] = sum(r[k] for r in runs for k in ("first_unconverged", "ours_unconverged"))
+    cell["stuck"] = [name for r in runs for name in r["stuck"]]
     cell["build_ms_max"] = 1e3 * max(r["build_seconds"] for r in runs)
     cell["differences"] = [d for r in runs for d in r["differences"]]
     return cell
@@ -153,7 +158,7 @@ def print_table(report: dict) -> None:
     table = Table(title="ms per step on random clutter: ours (second episode), first episode, IPOPT")
     for column in ("J", "N", "steps", "ours med/p90/max", "IPOPT med/p90/max", "ratio med", "ratio p90",
                    "first med/p90/max", "first ratio med/p90", "worst / IPOPT med", "SCP it max",
-                   "build ms", "targets"):
+                   "cap", "build ms", "targets"):
         table.add_column(column, justify="right")
     for c in report["cells"]:
         o, f, i = c["ours"], c["first"], c["ipopt"]
@@ -164,15 +169,20 @@ def print_table(report: dict) -> None:
             f"{c['ratio_median']:.3f}", f"{c['ratio_p90']:.3f}",
             f"{f['median']:.2f}/{f['p90']:.2f}/{f['max']:.1f}",
             f"{c['first_ratio_median']:.3f}/{c['first_ratio_p90']:.3f}",
-            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]), f"{c['build_ms_max']:.0f}",
+            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]), str(c["unconverged_steps"]),
+            f"{c['build_ms_max']:.0f}",
             "[green]met[/]" if meets_targets(c) else "[red]missed[/]",
         )
     console.print(table)
-    console.print(f"{report['seeds']} seeds per cell; build ms: our construction, the largest over seeds "
-                  "(IPOPT's build and ours are both outside the step times).")
+    console.print(f"{report['seeds']} seeds per cell. cap: our steps stopped on the SCP iteration cap, both "
+                  "episodes. build ms: our construction, the largest over seeds (IPOPT's build and ours are "
+                  "outside the step times). targets: ours <= 0.2 of IPOPT in median and p90, first episode "
+                  "too, no step over 2x IPOPT's median, the same closed loop.")
     for c in report["cells"]:
         for d in c["differences"]:
             console.print(f"[yellow]differs[/]: {d}")
+        for name in c["stuck"]:
+            console.print(f"neither reached the goal (same closed loop, stuck in the clutter): {name}")
 
 
 def plot(report: dict, path: Path) -> Path:
@@ -220,6 +230,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     seeds = args.seeds or (1 if args.quick else 3)
     grid = [(J, N) for N in ((8,) if args.quick else GRID_N) for J in ((2, 5) if args.quick else GRID_J)]
+    run_environment(clutter(3, 8, -1))      # untimed: the process's first calls (imports, caches) stay out
     t0 = time.perf_counter()
     cells = [run_cell(J, N, seeds) for J, N in grid]
     report = {"seeds": seeds, "cells": cells, "wall_seconds": time.perf_counter() - t0}

@@ -119,7 +119,7 @@ def summary_table(env, episode, title: str = "Episode"):
     v = episode.barrier_violations
     table.add_row("barrier violations", "[green]0[/]" if v == 0 else f"[red]{v}[/] steps softened")
     if episode.unconverged_steps:
-        table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped on the SCP iteration cap[/]")
+        table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped before the SCP converged (iteration cap or solver failure)[/]")
     if episode.steps:
         table.add_row(
             "solve time per step",

@@ -80,8 +80,7 @@ class _Outcome:
 
     plan: "_Plan"
     iterations: int
-    converged: bool          # stopped on a convergence test (not the cap, not a failure)
-    failed: bool             # no solver answer at all: the plan is the warm start, unchecked
+    converged: bool          # stopped on a convergence test (not on the cap or a solver failure)
 
 
 @dataclass(frozen=True)
@@ -191,9 +190,9 @@ class Controller:
         X = self.pred.states(x, U)
         return _Plan(U=U, X=X, residual=geometry.residual(geometry.h(X[:, :2])))
 
-    def _scp(self, x, geometry: Geometry, plan: _Plan) -> _Outcome:
+    def _scp(self, x, geometry: Geometry, warm: _Plan) -> _Outcome:
         """SCP iterations from the warm start, the working set growing when rows come out late."""
-        working, soft = self._working.copy(), False
+        working, soft, plan = self._working.copy(), False, warm
         ri, rj = np.nonzero(working)
         angle = geometry.angles(ri, rj, plan.P)             # linearize along the warm start
         acceleration = Anderson()
@@ -202,7 +201,7 @@ class Controller:
             rows = geometry.rows(ri, rj, angle)
             U, soft = self._solve(x, rows, soft)
             if U is None:                                    # no answer at all (numerical failure)
-                return _Outcome(accepted or plan, iteration, False, accepted is None)
+                return _Outcome(_safest(accepted, warm), iteration, False)
             new = self._plan(x, geometry, U)
             late = self._late_rows(new, working)
             if late.any():                                   # working-set growth, then again
@@ -214,10 +213,10 @@ class Controller:
                 accepted = new
                 turn = wrap(geometry.angles(ri, rj, new.P) - angle)
                 if self._converged(geometry, rows, new, turn):
-                    return _Outcome(new, iteration, True, False)
+                    return _Outcome(new, iteration, True)
                 angle = acceleration.next(angle, angle + turn)
             plan = new
-        return _Outcome(accepted or plan, self.max_iterations, False, False)     # the iteration cap
+        return _Outcome(_safest(accepted, new, warm), self.max_iterations, False)      # the iteration cap
 
     def _solve(self, x, rows, soft: bool):
         """The subproblem's inputs, softened once the hard one has no solution: (U or None, soft).
@@ -260,10 +259,8 @@ class Controller:
 
     @staticmethod
     def _violation(outcome: _Outcome) -> float:
-        """The plan's largest exact barrier shortfall, rows i = 0 included (units of h); inf on failure."""
-        if outcome.failed:
-            return np.inf
-        return max(0.0, float(-np.min(outcome.plan.residual, initial=0.0)))
+        """The plan's largest exact barrier shortfall, rows i = 0 included (units of h)."""
+        return _violation(outcome.plan)
 
     def _next_working_set(self, plan: _Plan) -> None:
         """The next step starts from this plan and with its rows close to active, one step earlier.
@@ -275,4 +272,16 @@ class Controller:
         self._working = np.zeros_like(close)
         self._working[1:-1] = close[2:]
         self._working[-1] |= close[-1]
+
+
+def _violation(plan: _Plan) -> float:
+    """Largest exact barrier shortfall (units of h); inf when the plan is not even finite."""
+    worst = float(np.min(plan.residual, initial=0.0))
+    return max(0.0, -worst) if np.isfinite(worst) else np.inf
+
+
+def _safest(*plans: _Plan | None) -> _Plan:
+    """Of the candidate plans, the one that misses the barrier least (the first of equals)."""
+    candidates = [plan for plan in plans if plan is not None]
+    return min(candidates, key=_violation)
 

@@ -47,11 +47,8 @@ class Episode:
 
     @property
     def unconverged_steps(self) -> int:
-        """Steps that returned a plan before the SCP converged: on the iteration cap.
-
-        (Steps where the solver gave no answer at all are barrier violations instead.)
-        """
-        return int(np.sum(~self.converged & np.isfinite(self.violation)))
+        """Steps that stopped before the SCP converged: on the iteration cap (or with no solver answer)."""
+        return int(np.sum(~self.converged))
 
     def min_clearance_by_type(self) -> dict[str, float]:
         out: dict[str, float] = {}

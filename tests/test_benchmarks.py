@@ -80,6 +80,23 @@ def test_controller_benchmark_smoke(tmp_path):
     }
 
 
+@pytest.mark.skipif(not _has_project_controller(), reason="the project's controller is not in this tree")
+def test_scale_benchmark_smoke(tmp_path):
+    """The quick grid: both controllers on random clutter, the same closed loop, a table and a plot."""
+    out, picture = tmp_path / "scale.json", tmp_path / "scale.png"
+    proc = _run("scale.py", "--quick", "--json", str(out), "--plot", str(picture))
+    assert proc.returncode == 0, proc.stderr
+    report = json.loads(out.read_text())
+    assert [(c["J"], c["N"]) for c in report["cells"]] == [(2, 8), (5, 8)]
+    for cell in report["cells"]:
+        for side in ("ours", "first", "ipopt"):
+            assert {"median", "p90", "max", "steps"} <= set(cell[side])
+            assert cell[side]["steps"] > 0
+        assert {"ratio_median", "ratio_p90", "worst_over_ipopt_median", "unconverged_steps"} <= set(cell)
+        assert cell["differences"] == []          # positions within 1e-3, same steps, no violations
+    assert picture.stat().st_size > 0 and "ms per step" in proc.stdout
+
+
 @pytest.mark.skipif(
     not (ROOT / "chatmpc_cli" / "cli.py").exists(), reason="the chatmpc command is not in this tree"
 )

@@ -1,0 +1,115 @@
+"""What the controller reports: steps stopped on the iteration cap, and the fallback to cvxpy."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+from rich.console import Console
+
+from chatmpc_cli import subproblem_clarabel
+from chatmpc_cli.cli import summary_table
+from chatmpc_cli.controller import Controller
+from chatmpc_cli.environment import load_environment
+from chatmpc_cli.episode import run_episode
+from chatmpc_cli.plant import Plant
+from conftest import PAPER_TRIALS, chatmpc
+
+SQUEEZE = {"vase": 0.2, "toy": 0.4}      # B, trial 2: the robot passes between a vase and the toy
+
+
+def _summary_text(env, episode) -> str:
+    console = Console(record=True, width=120)
+    console.print(summary_table(env, episode))
+    return console.export_text()
+
+
+def test_prediction_matrices_roll_the_plant_forward():
+    env = load_environment("B")
+    ctrl = Controller(env)
+    rng = np.random.default_rng(0)
+    x0, U = rng.normal(size=4), rng.uniform(-1, 1, (ctrl.N, 2))
+    plant, x, rolled = Plant(env.controller.dt), x0, []
+    for u in U:
+        x = plant.step(x, u)
+        rolled.append(x)
+    assert np.allclose(ctrl.predict(x0, U), rolled, atol=1e-12)
+
+
+def test_a_step_stopped_on_the_iteration_cap_is_reported():
+    env = load_environment("B")
+    capped = run_episode(env, SQUEEZE, controller=Controller(env, max_iterations=1))
+    assert capped.unconverged_steps > 0
+    assert not capped.converged.all()
+    record = capped.to_dict()
+    assert record["converged"] == capped.converged.tolist()
+    assert record["unconverged_steps"] == capped.unconverged_steps
+    assert f"{capped.unconverged_steps} steps stopped before the SCP converged" in _summary_text(env, capped)
+
+    free = run_episode(env, SQUEEZE, controller=Controller(env))
+    assert free.converged.all() and free.unconverged_steps == 0
+    assert "not converged" not in _summary_text(env, free)
+
+
+def test_a_step_stopped_on_the_cap_returns_the_safest_plan_it_has():
+    """With one iteration the iterate often violates rows it has not seen yet; the shifted
+    previous plan is then returned instead, so the robot may stall but stays safe."""
+    env = load_environment("B")
+    capped = run_episode(env, SQUEEZE, controller=Controller(env, max_iterations=1))
+    assert capped.unconverged_steps > 0
+    assert capped.barrier_violations == 0
+    assert np.all(capped.min_clearance > 0)
+
+
+def _broken_check(self, x):
+    raise AttributeError("'DefaultSolver' object has no attribute 'update'")
+
+
+def test_fallback_warns_in_one_line(monkeypatch):
+    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
+    with pytest.warns(RuntimeWarning) as caught:
+        ctrl = Controller(load_environment("A"))
+    assert ctrl.backend == "cvxpy"
+    (warning,) = [w for w in caught if "cvxpy" in str(w.message)]
+    message = str(warning.message)
+    assert "\n" not in message and "has no attribute 'update'" in message
+
+
+@pytest.mark.parametrize("env_name", ["A", "B"])
+def test_fallback_path_gives_the_direct_paths_episodes(env_name, monkeypatch):
+    """The cvxpy path (condensed model, cvxpy's own solve) follows the direct one.
+
+    Both solve the same subproblems to Clarabel's 1e-10 duality gap, in different
+    forms (condensed and sparse); their plans differ by about 1e-6 on squeeze
+    steps, their closed loops by at most 3e-6 here.
+    """
+    env = load_environment(env_name)
+    direct = Controller(env)
+    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        fallback = Controller(env)
+    assert direct.backend == "direct" and fallback.backend == "cvxpy"
+    for gamma in PAPER_TRIALS:
+        a = run_episode(env, gamma, controller=direct)
+        b = run_episode(env, gamma, controller=fallback)
+        assert a.steps == b.steps
+        assert np.max(np.abs(a.states - b.states)) < 1e-5, gamma
+        assert np.array_equal(a.iterations, b.iterations)
+
+
+def test_an_overflowing_dt_falls_back_without_a_traceback(tmp_path):
+    """dt = 1e300 makes the predicted states overflow: one warning line, a run that reports, no traceback."""
+    path = tmp_path / "huge-dt.yaml"
+    path.write_text(
+        "start: [-5.0, -5.0, 0.0, 0.0]\ngoal: [0.0, 0.0]\n"
+        "obstacles:\n  - {type: vase, position: [-1.0, -3.0], margin: 0.5}\n"
+        "controller: {dt: 1.0e+300, max_steps: 5}\n"
+    )
+    result = chatmpc("run", "--env", path, "--out", tmp_path / "out", cwd=tmp_path)
+    assert "Traceback" not in result.stderr + result.stdout
+    warning_lines = [line for line in result.stderr.splitlines() if line.startswith("warning:")]
+    assert len(warning_lines) == 1 and "cvxpy" in warning_lines[0] and "overflow" in warning_lines[0]
+    assert result.returncode == 0, result.stderr
+    assert "barrier violations" in result.stdout
