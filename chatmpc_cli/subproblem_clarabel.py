@@ -174,12 +174,14 @@ class ClarabelSubproblem:
         return _Pattern(solver, slots[len(fv):], b_slots)
 
     def check(self, x: np.ndarray) -> None:
-        """Solve the relaxed problem at x once: its data must be finite and its answer a feasible plan."""
+        """Solve the relaxed problem at x twice, set up and then updated: the data must be finite,
+        Clarabel's interface what this module uses, and the answer a plan in the box."""
         if not self.pred.finite:
             raise ValueError(f"the predicted states overflow with dt = {self.pred.A[0, 2]:g} over "
                              f"{self.N} steps")
-        out = self.solve(x, BarrierRows.none())
-        if out is None:
-            raise ValueError("Clarabel found no solution of the problem without barrier rows")
-        if np.max(np.abs(out[0])) > self.pred.u_max * (1 + 1e-6):
-            raise ValueError("Clarabel's solution leaves the input box")
+        for _ in range(2):
+            out = self.solve(x, BarrierRows.none())
+            if out is None:
+                raise ValueError("Clarabel found no solution of the problem without barrier rows")
+            if np.max(np.abs(out[0])) > self.pred.u_max * (1 + 1e-6):
+                raise ValueError("Clarabel's solution leaves the input box")

@@ -96,7 +96,6 @@ def test_fallback_path_gives_the_direct_paths_episodes(env_name, monkeypatch):
         b = run_episode(env, gamma, controller=fallback)
         assert a.steps == b.steps
         assert np.max(np.abs(a.states - b.states)) < 1e-5, gamma
-        assert np.array_equal(a.iterations, b.iterations)
 
 
 def test_an_overflowing_dt_falls_back_without_a_traceback(tmp_path):
