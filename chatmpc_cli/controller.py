@@ -41,6 +41,7 @@ import numpy as np
 from .environment import ConfigError, Environment
 from .prediction import prediction
 from .subproblem import Anderson, Geometry, wrap
+from .theta import gamma_problem
 
 # A barrier row counts as violated when the plan misses it by more than this, in
 # units of h (m^2): well above the solver's accuracy (about 1e-8), far below
@@ -97,14 +98,13 @@ class _Plan:
 
 
 def check_gamma(gamma: np.ndarray, names=None) -> np.ndarray:
-    """Barrier rates must lie in (0, 1]; above 1 the discrete barrier no longer keeps h >= 0."""
+    """Barrier rates must lie in theta's bounds (see chatmpc_cli.theta)."""
     gamma = np.asarray(gamma, dtype=float)
     for k, g in enumerate(gamma):
-        if not (np.isfinite(g) and 0.0 < g <= 1.0):
+        problem = gamma_problem(float(g))
+        if problem:
             label = f" for {names[k]}" if names is not None else ""
-            raise ConfigError(
-                f"gamma{label} must lie in (0, 1] (above 1 the barrier no longer keeps h >= 0); got {g:g}"
-            )
+            raise ConfigError(f"gamma{label} {problem}")
     return gamma
 
 

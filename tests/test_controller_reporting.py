@@ -9,7 +9,7 @@ import pytest
 from rich.console import Console
 
 from chatmpc_cli import subproblem_clarabel
-from chatmpc_cli.cli import summary_table
+from chatmpc_cli.cli.common import summary_table
 from chatmpc_cli.controller import Controller
 from chatmpc_cli.environment import load_environment
 from chatmpc_cli.episode import run_episode
