@@ -57,6 +57,10 @@ CONE_ACTIVE = 1e-6
 NORMAL_TOLERANCE = 1e-5
 # Rows this close to active (units of h) start the next step's working set.
 WORKING_MARGIN = 1e-3
+# When rows come out late, those this close to active (units of h) join with them;
+# after this many late rounds in a step, every row does.
+GROWTH_MARGIN = 0.1
+GROWTH_ROUNDS = 4
 # A softened row's slack below this (metres) is zero: the plan needed no softening.
 SLACK_ZERO = 1e-7
 
@@ -191,49 +195,69 @@ class Controller:
         return _Plan(U=U, X=X, residual=geometry.residual(geometry.h(X[:, :2])))
 
     def _scp(self, x, geometry: Geometry, warm: _Plan) -> _Outcome:
-        """SCP iterations from the warm start, the working set growing when rows come out late."""
-        working, soft, plan = self._working.copy(), False, warm
+        """SCP iterations from the warm start, the working set growing when rows come out late.
+
+        The plain step linearizes along the last checked plan (the warm start
+        first), which is feasible for its own subproblem.  The step tried first
+        extrapolates the directions (Anderson), or after a late round takes them
+        from the plan the late rows came out of; when its subproblem has no
+        solution the plain step is taken.
+        """
+        working, soft, rounds, base, accepted = self._working.copy(), False, 0, warm, None
         ri, rj = np.nonzero(working)
-        angle = geometry.angles(ri, rj, plan.P)             # linearize along the warm start
+        plain = angle = geometry.angles(ri, rj, base.P)
         acceleration = Anderson()
-        accepted = None                                      # the last iterate no row outside was late for
         for iteration in range(1, self.max_iterations + 1):
-            rows = geometry.rows(ri, rj, angle)
-            U, soft = self._solve(x, rows, soft)
+            U, soft, angle, rows = self._solve(x, geometry, ri, rj, angle, plain, soft)
             if U is None:                                    # no answer at all (numerical failure)
                 return _Outcome(_safest(accepted, warm), iteration, False)
             new = self._plan(x, geometry, U)
             late = self._late_rows(new, working)
             if late.any():                                   # working-set growth, then again
-                working |= late
+                rounds += 1
+                working = self._grown(working, new, rounds)
                 ri, rj = np.nonzero(working)
-                angle = geometry.angles(ri, rj, new.P)
+                angle, plain = geometry.angles(ri, rj, new.P), geometry.angles(ri, rj, base.P)
                 acceleration = Anderson()
-            else:
-                accepted = new
-                turn = wrap(geometry.angles(ri, rj, new.P) - angle)
-                if self._converged(geometry, rows, new, turn):
-                    return _Outcome(new, iteration, True)
-                angle = acceleration.next(angle, angle + turn)
-            plan = new
-        return _Outcome(_safest(accepted, new, warm), self.max_iterations, False)      # the iteration cap
+                continue
+            accepted = base = new
+            plain = angle + wrap(geometry.angles(ri, rj, new.P) - angle)
+            if self._converged(geometry, rows, new, plain - angle):
+                return _Outcome(new, iteration, True)
+            angle = acceleration.next(angle, plain)
+        return _Outcome(_safest(accepted, warm), self.max_iterations, False)      # the iteration cap
 
-    def _solve(self, x, rows, soft: bool):
-        """The subproblem's inputs, softened once the hard one has no solution: (U or None, soft).
+    def _solve(self, x, geometry: Geometry, ri, rj, angle, plain, soft: bool):
+        """The subproblem's inputs: (U or None, softened, the angles used, the rows).
 
-        Softened, the next iteration stays softened unless every slack came out zero.
+        The hard subproblem along the given angles, else along the plain ones,
+        else softened; softened, the next iteration stays softened unless every
+        slack came out zero.
         """
         if not soft:
-            solution = self.subproblem.solve(x, rows)
-            if solution is not None:
-                return solution[0], False
+            for directions in (angle,) if angle is plain else (angle, plain):
+                rows = geometry.rows(ri, rj, directions)
+                solution = self.subproblem.solve(x, rows)
+                if solution is not None:
+                    return solution[0], False, directions, rows
+        rows = geometry.rows(ri, rj, plain)
         solution = self.subproblem.solve(x, rows, soft=True)
         if solution is None:                                 # once more with a solver set up anew
             solution = self.subproblem.solve(x, rows, soft=True, fresh=True)
         if solution is None:
-            return None, True
+            return None, True, plain, rows
         U, slack = solution
-        return U, bool(len(slack) and np.max(slack) > SLACK_ZERO)
+        return U, bool(len(slack) and np.max(slack) > SLACK_ZERO), plain, rows
+
+    def _grown(self, working: np.ndarray, plan: _Plan, rounds: int) -> np.ndarray:
+        """The working set after a late round: with every row close to active in the plan, or,
+        after a few rounds (the plan running into one obstacle after another), every row."""
+        if rounds >= GROWTH_ROUNDS:
+            grown = np.ones_like(working)
+        else:
+            grown = working | (plan.residual <= GROWTH_MARGIN)
+        grown[0] = False
+        return grown
 
     def _late_rows(self, plan: _Plan, working: np.ndarray) -> np.ndarray:
         """Rows outside the working set that are not strictly inactive in the exact problem."""
