@@ -60,7 +60,7 @@ WORKING_MARGIN = 1e-3
 # When rows come out late, those this close to active (units of h) join with them;
 # after this many late rounds in a step, every row does.
 GROWTH_MARGIN = 0.1
-GROWTH_ROUNDS = 4
+GROWTH_ROUNDS = 8
 # A softened row's slack below this (metres) is zero: the plan needed no softening.
 SLACK_ZERO = 1e-7
 
@@ -305,7 +305,9 @@ def _violation(plan: _Plan) -> float:
 
 
 def _safest(*plans: _Plan | None) -> _Plan:
-    """Of the candidate plans, the one that misses the barrier least (the first of equals)."""
+    """The first candidate that keeps the barrier, or else the one that misses it least."""
     candidates = [plan for plan in plans if plan is not None]
+    for plan in candidates:
+        if _violation(plan) <= VIOLATION_TOLERANCE:
+            return plan
     return min(candidates, key=_violation)
-
