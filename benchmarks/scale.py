@@ -190,9 +190,10 @@ def plot(report: dict, path: Path) -> Path:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter, NullLocator
 
     Ns = sorted({c["N"] for c in report["cells"]})
-    fig, axes = plt.subplots(1, len(Ns), figsize=(4.6 * len(Ns), 4.2), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(1, len(Ns), figsize=(4.6 * len(Ns), 4.6), squeeze=False, sharey=True)
     for ax, N in zip(axes[0], Ns):
         cells = [c for c in report["cells"] if c["N"] == N]
         J = [c["J"] for c in cells]
@@ -202,14 +203,17 @@ def plot(report: dict, path: Path) -> Path:
             ax.plot(J, [c[key]["p90"] for c in cells], "s--", color=colour, alpha=0.7, label=f"{label}, p90")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xticks(J, [str(j) for j in J])
         ax.set_title(f"horizon N = {N}")
         ax.set_xlabel("obstacles J")
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("ms per step")
-    axes[0][-1].legend(fontsize=8, loc="upper left")
-    fig.suptitle("MPC-CBF step time on random clutter: ours (SCP on Clarabel) and exact NMPC (IPOPT)")
-    fig.tight_layout()
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=9, frameon=False)
+    fig.suptitle("MPC-CBF step time on random clutter: ours (SCP on Clarabel) and the exact NMPC (IPOPT)")
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
