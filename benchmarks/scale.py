@@ -185,6 +185,22 @@ def print_table(report: dict) -> None:
             console.print(f"neither reached the goal (same closed loop, stuck in the clutter): {name}")
 
 
+def markdown_table(report: dict) -> str:
+    """The table in Markdown, for the notes."""
+    lines = ["| J | N | steps | ours med / p90 / max | IPOPT med / p90 / max | ratio med | ratio p90 "
+             "| first episode med / p90 / max | first ratio med / p90 | worst / IPOPT med | cap |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in report["cells"]:
+        o, f, i = c["ours"], c["first"], c["ipopt"]
+        lines.append(
+            f"| {c['J']} | {c['N']} | {i['steps']} | {o['median']:.2f} / {o['p90']:.2f} / {o['max']:.1f} "
+            f"| {i['median']:.2f} / {i['p90']:.2f} / {i['max']:.1f} | {c['ratio_median']:.3f} | {c['ratio_p90']:.3f} "
+            f"| {f['median']:.2f} / {f['p90']:.2f} / {f['max']:.1f} "
+            f"| {c['first_ratio_median']:.3f} / {c['first_ratio_p90']:.3f} | {c['worst_over_ipopt_median']:.2f} "
+            f"| {c.get('unconverged_steps', '-')} |")
+    return "\n".join(lines)
+
+
 def plot(report: dict, path: Path) -> Path:
     import matplotlib
 
@@ -226,6 +242,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, help="environments per cell (default 3, 1 with --quick)")
     ap.add_argument("--json", type=Path, help="write the table as JSON to this file")
     ap.add_argument("--plot", type=Path, default=Path("scale.png"), help="PNG plot (default scale.png)")
+    ap.add_argument("--markdown", action="store_true", help="also print the table in Markdown")
     args = ap.parse_args(argv)
     try:
         import casadi  # noqa: F401
@@ -239,6 +256,8 @@ def main(argv: list[str] | None = None) -> int:
     cells = [run_cell(J, N, seeds) for J, N in grid]
     report = {"seeds": seeds, "cells": cells, "wall_seconds": time.perf_counter() - t0}
     print_table(report)
+    if args.markdown:
+        print(markdown_table(report))
     print(f"plot: {plot(report, args.plot)}; {report['wall_seconds']:.0f} s")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
