@@ -165,6 +165,7 @@ class ReferenceController:
         self.last_iterations = 0
         self.last_attempts = 0
         self.last_soft = False
+        self.clock = time.perf_counter      # what step() times its solver calls with
         self.reset()
 
     def reset(self) -> None:
@@ -196,11 +197,11 @@ class ReferenceController:
         self.last_soft = False
         solved = False
         for Ug in guesses:
-            t0 = time.perf_counter()
+            t0 = self.clock()
             sol = self.solver(
                 x0=self._guess(x, Ug), p=p, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg
             )
-            seconds += time.perf_counter() - t0
+            seconds += self.clock() - t0
             solved = self._account(self.solver)
             if solved:
                 break
@@ -209,7 +210,7 @@ class ReferenceController:
         else:
             self.last_soft = True
             w0 = np.concatenate([self._guess(x, guesses[0]), np.zeros(self.n_bar)])
-            t0 = time.perf_counter()
+            t0 = self.clock()
             sol = self.soft_solver(
                 x0=w0,
                 p=p,
@@ -218,7 +219,7 @@ class ReferenceController:
                 lbg=self.lbg,
                 ubg=self.ubg,
             )
-            seconds += time.perf_counter() - t0
+            seconds += self.clock() - t0
             self._account(self.soft_solver)
             w = np.asarray(sol["x"]).reshape(-1)[: self.n_w]
             worst = float(np.min(np.asarray(self.barrier_values(w, p)), initial=0.0))

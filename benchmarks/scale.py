@@ -70,8 +70,25 @@ def clutter(J: int, N: int, seed: int):
     return parse_environment(data, source="<clutter>")
 
 
-def run_environment(env) -> dict:
-    """Both controllers built once; ours first (fresh), IPOPT, ours again."""
+def _timed(controller, clock):
+    """Record every step's time on ``clock`` (the thread's CPU time, say) as well."""
+    step, controller.clock_seconds = controller.step, []
+
+    def timed_step(*args, **kwargs):
+        t0 = clock()
+        result = step(*args, **kwargs)
+        controller.clock_seconds.append(clock() - t0)
+        return result
+
+    controller.step = timed_step
+    return controller
+
+
+def run_environment(env, clock=None) -> dict:
+    """Both controllers built once; ours first (fresh), IPOPT, ours again.
+
+    With ``clock`` (time.thread_time) both are timed on it instead of the wall clock.
+    """
     from reference_casadi import ReferenceController, barrier_violations, run_reference_episode
 
     from chatmpc_cli.controller import Controller
@@ -83,14 +100,21 @@ def run_environment(env) -> dict:
     t0 = time.perf_counter()
     ours = Controller(env)
     build = time.perf_counter() - t0
+    if clock is not None:
+        reference.clock = clock
+        _timed(ours, clock)
     first = run_episode(env, gamma, controller=ours)
+    first_seconds = list(getattr(ours, "clock_seconds", first.step_seconds))
     ref = run_reference_episode(env, gamma, controller=reference)
+    if clock is not None:
+        ours.clock_seconds.clear()
     second = run_episode(env, gamma, controller=ours)
+    second_seconds = list(getattr(ours, "clock_seconds", second.step_seconds))
     out = {"build_seconds": build, "ipopt": ref["step_seconds"], "ipopt_steps": ref["steps"],
            "ipopt_violations": ref["barrier_violations"], "differences": [],
            "stuck": [] if ref["reached_goal"] or first.reached_goal else [env.name]}
-    for label, episode in (("first", first), ("ours", second)):
-        out[label] = episode.step_seconds
+    for label, episode, seconds in (("first", first, first_seconds), ("ours", second, second_seconds)):
+        out[label] = np.asarray(seconds)
         out[f"{label}_iterations"] = episode.iterations
         out[f"{label}_unconverged"] = int(np.sum(~np.asarray(getattr(episode, "converged", [True]))))
         note = _compare(episode, ref, barrier_violations(env, episode.states, gamma_vec))
@@ -124,8 +148,8 @@ def _stats(seconds) -> dict:
             "steps": int(ms.size)}
 
 
-def run_cell(J: int, N: int, seeds: int) -> dict:
-    runs = [run_environment(clutter(J, N, seed)) for seed in range(seeds)]
+def run_cell(J: int, N: int, seeds: int, clock=None) -> dict:
+    runs = [run_environment(clutter(J, N, seed), clock) for seed in range(seeds)]
     cell = {"J": J, "N": N, "seeds": seeds}
     for key in ("ours", "first", "ipopt"):
         cell[key] = _stats([r[key] for r in runs])
@@ -174,7 +198,7 @@ def print_table(report: dict) -> None:
             "[green]met[/]" if meets_targets(c) else "[red]missed[/]",
         )
     console.print(table)
-    console.print(f"{report['seeds']} seeds per cell. cap: our steps stopped on the SCP iteration cap, both "
+    console.print(f"{report['seeds']} seeds per cell, {report.get('clock', 'wall')} clock. cap: our steps stopped on the SCP iteration cap, both "
                   "episodes. build ms: our construction, the largest over seeds (IPOPT's build and ours are "
                   "outside the step times). targets: ours <= 0.2 of IPOPT in median and p90, first episode "
                   "too, no step over 2x IPOPT's median, the same closed loop.")
@@ -243,6 +267,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", type=Path, help="write the table as JSON to this file")
     ap.add_argument("--plot", type=Path, default=Path("scale.png"), help="PNG plot (default scale.png)")
     ap.add_argument("--markdown", action="store_true", help="also print the table in Markdown")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="time steps on the wall clock (default) or on the CPU time of the thread that runs them, "
+                         "which other processes on a busy machine disturb less")
     args = ap.parse_args(argv)
     try:
         import casadi  # noqa: F401
@@ -251,10 +278,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     seeds = args.seeds or (1 if args.quick else 3)
     grid = [(J, N) for N in ((8,) if args.quick else GRID_N) for J in ((2, 5) if args.quick else GRID_J)]
+    clock = time.thread_time if args.clock == "cpu" else None
     run_environment(clutter(3, 8, -1))      # untimed: the process's first calls (imports, caches) stay out
     t0 = time.perf_counter()
-    cells = [run_cell(J, N, seeds) for J, N in grid]
-    report = {"seeds": seeds, "cells": cells, "wall_seconds": time.perf_counter() - t0}
+    cells = [run_cell(J, N, seeds, clock) for J, N in grid]
+    report = {"seeds": seeds, "clock": args.clock, "cells": cells, "wall_seconds": time.perf_counter() - t0}
     print_table(report)
     if args.markdown:
         print(markdown_table(report))
