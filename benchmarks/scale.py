@@ -116,7 +116,8 @@ def run_environment(env, clock=None) -> dict:
     for label, episode, seconds in (("first", first, first_seconds), ("ours", second, second_seconds)):
         out[label] = np.asarray(seconds)
         out[f"{label}_iterations"] = episode.iterations
-        out[f"{label}_unconverged"] = int(np.sum(~np.asarray(getattr(episode, "converged", [True]))))
+        converged = getattr(episode, "converged", None)          # None: a controller that does not say
+        out[f"{label}_unconverged"] = None if converged is None else int(np.sum(~np.asarray(converged)))
         note = _compare(episode, ref, barrier_violations(env, episode.states, gamma_vec))
         if note:
             out["differences"].append(f"{env.name}, {label} episode: {note}")
@@ -161,7 +162,8 @@ def run_cell(J: int, N: int, seeds: int, clock=None) -> dict:
     cell["worst_over_ipopt_median"] = max(ours["max"], first["max"]) / ipopt["median"]
     iterations = np.concatenate([r[k] for r in runs for k in ("first_iterations", "ours_iterations")])
     cell["scp_iterations_max"] = int(iterations.max())
-    cell["unconverged_steps"] = sum(r[k] for r in runs for k in ("first_unconverged", "ours_unconverged"))
+    counts = [r[k] for r in runs for k in ("first_unconverged", "ours_unconverged")]
+    cell["unconverged_steps"] = None if None in counts else sum(counts)
     cell["stuck"] = [name for r in runs for name in r["stuck"]]
     cell["build_ms_max"] = 1e3 * max(r["build_seconds"] for r in runs)
     cell["differences"] = [d for r in runs for d in r["differences"]]
@@ -193,7 +195,8 @@ def print_table(report: dict) -> None:
             f"{c['ratio_median']:.3f}", f"{c['ratio_p90']:.3f}",
             f"{f['median']:.2f}/{f['p90']:.2f}/{f['max']:.1f}",
             f"{c['first_ratio_median']:.3f}/{c['first_ratio_p90']:.3f}",
-            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]), str(c["unconverged_steps"]),
+            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]),
+            "-" if c["unconverged_steps"] is None else str(c["unconverged_steps"]),
             f"{c['build_ms_max']:.0f}",
             "[green]met[/]" if meets_targets(c) else "[red]missed[/]",
         )
@@ -221,7 +224,7 @@ def markdown_table(report: dict) -> str:
             f"| {i['median']:.2f} / {i['p90']:.2f} / {i['max']:.1f} | {c['ratio_median']:.3f} | {c['ratio_p90']:.3f} "
             f"| {f['median']:.2f} / {f['p90']:.2f} / {f['max']:.1f} "
             f"| {c['first_ratio_median']:.3f} / {c['first_ratio_p90']:.3f} | {c['worst_over_ipopt_median']:.2f} "
-            f"| {c.get('unconverged_steps', '-')} |")
+            f"| {'-' if c.get('unconverged_steps') is None else c['unconverged_steps']} |")
     return "\n".join(lines)
 
 
