@@ -119,21 +119,28 @@ def timing(seconds: list[np.ndarray]) -> dict:
 class OursRunner:
     """ChatMPC's own controller through its episode API."""
 
-    def __init__(self, env):
+    def __init__(self, env, clock=None):
         from chatmpc_cli.controller import Controller
         from chatmpc_cli.episode import run_episode
+        from scale import _timed
 
         self._run = run_episode
         self.env = env
         self.controller = Controller(env)
+        self.clock = clock
+        if clock is not None:
+            _timed(self.controller, clock)
 
     def run(self, gamma: dict) -> dict:
         self.controller.reset()
+        if self.clock is not None:
+            self.controller.clock_seconds.clear()
         ep = self._run(self.env, gamma, controller=self.controller)
+        seconds = self.controller.clock_seconds if self.clock is not None else ep.step_seconds
         return {
             "states": np.asarray(ep.states, dtype=float),
             "inputs": np.asarray(ep.inputs, dtype=float).reshape(-1, 2),
-            "step_seconds": np.asarray(ep.step_seconds, dtype=float),
+            "step_seconds": np.asarray(seconds, dtype=float),
             "iterations": np.asarray(getattr(ep, "iterations", []), dtype=float),
             "reported_violations": int(getattr(ep, "barrier_violations", 0)),
             "reported_goal": bool(ep.reached_goal),
@@ -143,11 +150,13 @@ class OursRunner:
 class ReferenceRunner:
     """The IPOPT reference of the exact nonconvex problem."""
 
-    def __init__(self, env):
+    def __init__(self, env, clock=None):
         from reference_casadi import ReferenceController
 
         self.env = env
         self.controller = ReferenceController(env)
+        if clock is not None:
+            self.controller.clock = clock
 
     def run(self, gamma: dict) -> dict:
         from reference_casadi import run_reference_episode
@@ -158,11 +167,11 @@ class ReferenceRunner:
         return r
 
 
-def benchmark_environment(name: str, thetas, rounds: int, reference_only: bool = False) -> list[dict]:
+def benchmark_environment(name: str, thetas, rounds: int, reference_only: bool = False, clock=None) -> list[dict]:
     env = load_environment(name)
-    runners = {"reference": ReferenceRunner(env)}
+    runners = {"reference": ReferenceRunner(env, clock)}
     if not reference_only:
-        runners["ours"] = OursRunner(env)
+        runners["ours"] = OursRunner(env, clock)
     # One untimed episode each, so that one-off costs (compilation, caches) stay out.
     for runner in runners.values():
         runner.run(gamma_of(env, thetas[0]))
@@ -298,6 +307,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rounds", type=int, default=5, help="episodes per controller and theta (default 5)")
     ap.add_argument("--json", type=Path, help="also write the table as JSON to this file")
     ap.add_argument("--reference-only", action="store_true", help="run only the IPOPT reference")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="time steps on the wall clock (default) or on the CPU time of the thread that runs them")
     args = ap.parse_args(argv)
     if args.rounds < 1:
         ap.error("--rounds must be at least 1")
@@ -310,8 +321,9 @@ def main(argv: list[str] | None = None) -> int:
     thetas = tuple(args.theta or PAPER_THETAS)
     rows = []
     for name in envs:
-        rows += benchmark_environment(name, thetas, args.rounds, reference_only=args.reference_only)
-    report = {"machine": machine_info(), "rounds": args.rounds, "rows": rows}
+        rows += benchmark_environment(name, thetas, args.rounds, reference_only=args.reference_only,
+                                      clock=time.thread_time if args.clock == "cpu" else None)
+    report = {"machine": machine_info(), "rounds": args.rounds, "clock": args.clock, "rows": rows}
     print_report(report)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
