@@ -13,6 +13,7 @@ front end (``chat.py``) or the batch command (``replay``) shows it.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +21,7 @@ from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
 from .history import HistoryEntry, now
-from .pictures import PictureWorker, _usable_cpus, draw_trials, picture_paths
+from .pictures import PictureWorker, draw_trials, picture_paths
 from .profile import Profile, ProfileError, backup_profile, read_profile, write_profile
 from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 from .trial import Trial
@@ -88,6 +89,7 @@ class Session:
         loader: Callable[[str], Environment] = load_environment,
         draw: bool = True,
         parallel_pictures: bool = False,
+        picture_tag: str = "",
     ):
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
@@ -95,6 +97,7 @@ class Session:
         self.runner = runner
         self.loader = loader
         self.draw = draw
+        self.picture_tag = picture_tag      # file-name prefix of the pictures (replay-paper-, ...)
         self._worker: PictureWorker | None = None
         self.env = env
         self.environments: dict[str, Environment] = {}
@@ -118,7 +121,7 @@ class Session:
         added = self._adopt_types(env)
         if added:
             self.notes.append(added)
-        if parallel_pictures and _usable_cpus() >= 2:
+        if parallel_pictures:
             self._worker = PictureWorker()
 
     # ---------------------------------------------------------------- opening
@@ -188,14 +191,18 @@ class Session:
 
     def interpreter(self, types: Sequence[str] | None = None):
         types = tuple(types or self.env.types)
-        if types not in self._interpreters:
+        aliases = self.env.aliases if types == tuple(self.env.types) else {}
+        key = (types, tuple(sorted(aliases.items())))
+        if key not in self._interpreters:
             base = self._base_interpreter
             if base is None:
                 from .interpreter import Interpreter
 
-                base = self._base_interpreter = Interpreter(types, model=self.model)
-            self._interpreters[types] = base if tuple(base.types) == types else base.with_types(types)
-        return self._interpreters[types]
+                base = self._base_interpreter = Interpreter(types, model=self.model, aliases=aliases)
+            same = tuple(base.types) == types and dict(getattr(base, "aliases", {})) == dict(aliases)
+            other = base.with_types(types, aliases) if aliases else base.with_types(types)
+            self._interpreters[key] = base if same else other
+        return self._interpreters[key]
 
     def load_model(self) -> None:
         """Load the sentence model now (raises the interpreter's ModelError)."""
@@ -218,9 +225,20 @@ class Session:
         interpreter = self.interpreter()
         return interpreter.interpret(prompt, self.gamma, self.env.update_constant)
 
-    def prompt(self, prompt: str) -> Change:
-        """Interpret one sentence and update theta (raises the interpreter's PromptError)."""
+    def prompt(self, prompt: str, confirm: Callable[[str], bool] | None = None) -> Change:
+        """Interpret one sentence and update theta (raises the interpreter's PromptError).
+
+        An unsure reading (its ``question`` set, e.g. "Keep further from the
+        aquarium?") is applied only when ``confirm(question)`` answers yes; on no,
+        or with no ``confirm``, theta stays and the note says why."""
         result = self.interpret(prompt)
+        if getattr(result, "question", None) is not None:
+            if confirm is None:
+                result = result.unapplied(f"unsure, and not confirmed ({result.question})")
+            elif confirm(result.question):
+                result = dataclasses.replace(result, note=f"{result.note}; confirmed: {result.question}")
+            else:
+                result = result.unapplied(f"answered no to: {result.question}")
         before = dict(self.theta)
         self.theta.update(result.gamma_after)
         return self._record("prompt", before, prompt=result.prompt, marker=dict(result.marker), note=result.note)
@@ -319,7 +337,7 @@ class Session:
     def picture_paths(self, env: Environment | None = None) -> dict[str, Path]:
         if self.out is None:
             raise SessionError("no output folder for pictures")
-        return picture_paths(self.out, env or self.env)
+        return picture_paths(self.out, env or self.env, self.picture_tag)
 
     def draw_pictures(self, key: str | None = None) -> dict[str, str]:
         """The map with every trial of the environment overlaid, and the clearance plot."""
@@ -327,11 +345,16 @@ class Session:
         env = self.environments[key]
         return draw_trials(env, self.trials[key], self.picture_paths(env), self._worker)
 
-    def close(self) -> None:
-        """Stop the picture process (if any); the session stays usable."""
-        if self._worker is not None:
-            self._worker.close()
-            self._worker = None
+    @property
+    def picture_worker(self) -> PictureWorker | None:
+        """The process drawing the pictures off the interactive path, if any."""
+        return self._worker
+
+    def close(self, timeout: float = 120.0) -> bool:
+        """Write the newest pictures and stop the picture process (if any); the session
+        stays usable.  False when some picture was not written within ``timeout``."""
+        worker, self._worker = self._worker, None
+        return worker.close(timeout) if worker is not None else True
 
     # ---------------------------------------------------------------- profile
 
