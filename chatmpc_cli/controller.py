@@ -136,6 +136,7 @@ class Controller:
         self.margins = np.array([o.margin for o in env.obstacles], float)       # (J,)
         self.J = len(self.centers)
         self.M = (self.N - 1) * self.J                                          # rows i = 1..N-1
+        self._finite = self.pred.finite
         self.subproblem = self._subproblem(backend)
         self.backend = self.subproblem.backend          # "cvxpy" also when the direct path fell back
         self.reset()
@@ -172,7 +173,7 @@ class Controller:
         x = np.asarray(x, dtype=float)
         geometry = Geometry(self.centers, self.margins, np.asarray(gamma, float), x[:2])
         # an overflowing prediction (warned about at construction) fails every step, without more warnings
-        with np.errstate(over="ignore", invalid="ignore") if not self.pred.finite else nullcontext():
+        with np.errstate(over="ignore", invalid="ignore") if not self._finite else nullcontext():
             outcome = self._scp(x, geometry, self._plan(x, geometry, self._warm_start(U_init)))
         plan = outcome.plan
         self._next_working_set(plan)
