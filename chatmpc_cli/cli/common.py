@@ -206,6 +206,9 @@ def summary_table(env, episode, title: str = "Episode"):
                           f"{shown(nearest[0].type, 40)} {nearest[1]:.3f} m")
     v = episode.barrier_violations
     table.add_row("barrier violations", "[green]0[/]" if v == 0 else f"[red]{v}[/] steps softened")
+    if episode.unconverged_steps:
+        table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped before the SCP "
+                                       "converged (iteration cap or solver failure)[/]")
     if episode.steps:
         table.add_row(
             "solve time per step",
