@@ -213,18 +213,11 @@ def test_the_fast_imports_leave_every_library_whole():
     code = textwrap.dedent(
         """
         import sys
-        from chatmpc_cli.lazy import import_cvxpy, import_plotext
-        cvxpy = import_cvxpy()
-        assert "scipy.stats" not in sys.modules              # not on the way to Trial 1
-        x = cvxpy.Variable(2)
-        problem = cvxpy.Problem(cvxpy.Minimize(cvxpy.sum_squares(x - 1)), [x <= 0.5])
-        problem.solve(solver="CLARABEL")
-        assert abs(problem.value - 0.5) < 1e-6
-        import numpy as np
-        import scipy.stats
-        assert scipy.stats.norm.cdf(0.0) == 0.5              # the real module, for whoever needs it
-        from cvxpy.atoms.quantum_rel_entr import entropy
-        assert abs(entropy(np.array([0.5, 0.5])) - np.log(2)) < 1e-12
+        from chatmpc_cli.lazy import import_plotext
+        from chatmpc_cli.environment import load_environment
+        from chatmpc_cli.episode import run_episode
+        episode = run_episode(load_environment("A"))
+        assert episode.reached_goal and "cvxpy" not in sys.modules   # the direct path needs no cvxpy
         plotext = import_plotext()
         assert plotext.figure is not None
         print("OK")

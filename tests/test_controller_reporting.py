@@ -99,7 +99,20 @@ def test_fallback_path_gives_the_direct_paths_episodes(env_name, monkeypatch):
 
 
 def test_an_overflowing_dt_falls_back_without_a_traceback(tmp_path):
-    """dt = 1e300 makes the predicted states overflow: one warning line, a run that reports, no traceback."""
+    """dt = 1e300 makes the predicted states overflow: the controller warns once and falls back;
+    an environment file asking for it is refused up front, naming the field and the limit."""
+    import dataclasses
+
+    env = load_environment("A")
+    huge = dataclasses.replace(env, controller=dataclasses.replace(env.controller, dt=1e300, max_steps=5))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ctrl = Controller(huge)
+    lines = [str(w.message) for w in caught]
+    assert len(lines) == 1 and "cvxpy" in lines[0] and "overflow" in lines[0] and "\n" not in lines[0]
+    episode = run_episode(huge, controller=ctrl)
+    assert episode.steps == 5 and not episode.reached_goal
+
     path = tmp_path / "huge-dt.yaml"
     path.write_text(
         "start: [-5.0, -5.0, 0.0, 0.0]\ngoal: [0.0, 0.0]\n"
@@ -107,8 +120,5 @@ def test_an_overflowing_dt_falls_back_without_a_traceback(tmp_path):
         "controller: {dt: 1.0e+300, max_steps: 5}\n"
     )
     result = chatmpc("run", "--env", path, "--out", tmp_path / "out", cwd=tmp_path)
-    assert "Traceback" not in result.stderr + result.stdout
-    warning_lines = [line for line in result.stderr.splitlines() if line.startswith("warning:")]
-    assert len(warning_lines) == 1 and "cvxpy" in warning_lines[0] and "overflow" in warning_lines[0]
-    assert result.returncode == 0, result.stderr
-    assert "barrier violations" in result.stdout
+    assert result.returncode == 2 and "Traceback" not in result.stderr + result.stdout
+    assert "controller.dt" in result.stderr and len(result.stderr.strip().splitlines()) == 1

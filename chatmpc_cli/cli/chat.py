@@ -12,7 +12,7 @@ import typer
 
 from ..files import reason
 from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, check_out_file, check_out_folder, console, \
-    err_console, fail, import_controller, load_env, relative, trial_runner
+    err_console, fail, load_env, relative, trial_runner
 
 PICTURE_TIMEOUT = 60.0      # seconds the chat waits at exit for its last pictures
 
@@ -45,7 +45,6 @@ def chat(
         session, remarks = _open(environment, profile_path, Path(out), model)
         for remark in remarks:
             console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
-        import_controller()
         code, loading = _talk(session, Path(out), profile_path, preview)
     finally:
         lock.release()

@@ -126,13 +126,6 @@ def load_env(name: str):
         fail(str(exc))
 
 
-def import_controller() -> None:
-    """Import the control loop's libraries the fast way (see ``lazy.py``) before the first episode."""
-    from ..lazy import import_cvxpy
-
-    import_cvxpy()
-
-
 def write_json(path: Path, payload: dict) -> None:
     """The record as standard JSON: to standard output for ``-``, written through a
     character device or FIFO, or atomically to a file."""

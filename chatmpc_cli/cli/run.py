@@ -9,7 +9,7 @@ import typer
 
 from ..theta import BOUNDS_TEXT
 from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, check_out_file, check_out_folder, err_console, \
-    fail, import_controller, load_env, parse_gamma_options, relative, report_console, run_with_progress, \
+    fail, load_env, parse_gamma_options, relative, report_console, run_with_progress, \
     summary_table, write_failed, write_json
 
 
@@ -34,7 +34,6 @@ def run(
     from ..environment import ConfigError
 
     environment = load_env(env)
-    import_controller()
     from ..episode import gamma_for
     from ..pictures import run_picture_path
 
