@@ -10,6 +10,7 @@ from typing import Sequence
 from ..resources import data_path
 from .clauses import split_units
 from .embedding import ModelError
+from .grammar import expand
 from .text import PLACEHOLDER
 
 CLASSES = ("away", "closer", "none")
@@ -41,12 +42,23 @@ def parse_marker(text: str, types: Sequence[str] | None = None) -> dict[str, int
 _PRONOUN_SLOT = re.compile(r"\b(?:the|a|this|that|your|my)\s+\{obj\}(?!')", re.IGNORECASE)
 
 
-def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
+def load_examples(folder: Path | None = None, grammar: bool = True) -> list[tuple[str, str]]:
     """The training clauses, placeholder-normalised, as (text, class) pairs.
 
     ``intents/<class>.txt`` hold one clause per line with ``{obj}`` for the type;
+    ``intents/grammar.txt`` is the phrase grammar (``grammar.py``), each of its
+    clauses cut as the interpreter cuts a prompt (left out with ``grammar=False``);
     ``paper_table1.tsv`` holds the paper's prompts with their markers.
     """
+    return _examples(folder, grammar)[1]
+
+
+def load_example_sets(folder: Path | None = None) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
+    """The hand-written examples (with the paper's) and all the examples, read once."""
+    return _examples(folder, True)
+
+
+def _examples(folder: Path | None, grammar: bool) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
     folder = data_path("prompts") if folder is None else Path(folder)
     examples: list[tuple[str, str]] = []
     for label in CLASSES:
@@ -61,6 +73,9 @@ def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
                 pronoun = _PRONOUN_SLOT.sub("it", line.replace("the {obj}'s", "its"))
                 if "{obj}" not in pronoun and pronoun != line:
                     examples.append((" ".join(pronoun.split()), label))
+    rules = folder / "intents" / "grammar.txt"
+    generated = _grammar_examples(rules) if grammar and rules.is_file() else []
+    paper_examples: list[tuple[str, str]] = []
     paper = folder / "paper_table1.tsv"
     if paper.is_file():
         for line in paper.read_text(encoding="utf-8").splitlines():
@@ -73,19 +88,45 @@ def load_examples(folder: Path | None = None) -> list[tuple[str, str]]:
                 values = {marker[t] for t in unit.types}
                 if len(values) == 1:
                     label = {v: k for k, v in MARKER_OF_CLASS.items()}[values.pop()]
-                    examples.append((unit.text, label))
-    return examples
+                    paper_examples.append((unit.text, label))
+    return examples + paper_examples, examples + generated + paper_examples
+
+
+_GRAMMAR_VERSION = "1"     # bump when expand() or the clause splitter changes what the grammar gives
+
+
+def _grammar_examples(rules: Path) -> list[tuple[str, str]]:
+    """The grammar's clauses, cut as the interpreter cuts a prompt; cached on disk (a second
+    or two to compute), keyed by the grammar file."""
+    import json
+
+    from .embedding import _cache_dir, _save
+
+    digest = hashlib.sha256(_GRAMMAR_VERSION.encode() + rules.read_bytes()).hexdigest()[:32]
+    path = _cache_dir() / f"grammar-{digest}.json"
+    try:
+        cached = json.loads(path.read_text(encoding="utf-8"))
+        if isinstance(cached, list) and all(isinstance(r, list) and len(r) == 2 for r in cached):
+            return [(str(t), str(label)) for t, label in cached]
+    except (OSError, ValueError):
+        pass
+    out = []
+    for line, label in expand(rules):
+        text = " ".join(line.replace("{obj}", PLACEHOLDER).split())
+        units, _ = split_units(text, [PLACEHOLDER])
+        out.append((units[0].text if len(units) == 1 else text, label))
+    _save(path, lambda f: f.write(json.dumps(out).encode("utf-8")))
+    return out
 
 
 def example_words(examples: list[tuple[str, str]]) -> dict[str, int]:
     """The words of the example sentences with their counts (lower case): the
     vocabulary spelling is corrected towards, and words that never name a type."""
-    counts: dict[str, int] = {}
-    for text, _ in examples:
-        for word in re.findall(r"[a-z]+", text.lower()):
-            if word != PLACEHOLDER:
-                counts[word] = counts.get(word, 0) + 1
-    return counts
+    from collections import Counter
+
+    counts = Counter(re.findall(r"[a-z]+", "\n".join(text for text, _ in examples).lower()))
+    counts.pop(PLACEHOLDER, None)
+    return dict(counts)
 
 
 def _examples_digest(examples: list[tuple[str, str]]) -> str:
