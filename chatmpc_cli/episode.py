@@ -80,6 +80,25 @@ class Episode:
         }
 
 
+def episode_from_dict(e: dict, violation) -> Episode:
+    """The Episode a ``to_dict`` record describes, with its per-step barrier slack
+    (which the record sums up as ``max_violation``) given apart."""
+    steps = len(e["inputs"])
+    converged = e.get("converged")
+    return Episode(
+        environment=e["environment"], gamma=dict(e["gamma"]), obstacle_types=tuple(e["obstacle_types"]),
+        states=np.array(e["states"], dtype=float).reshape(-1, 4),
+        inputs=np.array(e["inputs"], dtype=float).reshape(-1, 2),
+        clearance=np.array(e["clearance"], dtype=float).reshape(len(e["states"]), -1),
+        reached_goal=bool(e["reached_goal"]), violation=np.array(violation, dtype=float),
+        iterations=np.array(e["iterations"], dtype=int),
+        converged=np.array(converged if converged is not None else [True] * steps, dtype=bool),
+        step_seconds=np.array(e["step_solve_seconds"], dtype=float),
+        cost=float(e["closed_loop_cost"] if e["closed_loop_cost"] is not None else float("nan")),
+        wall_seconds=float(e.get("wall_seconds") or 0.0),
+    )
+
+
 def gamma_for(env: Environment, gamma: Mapping[str, float] | None) -> dict[str, float]:
     """Complete and check a per-type gamma mapping (defaults from the environment)."""
     out = dict(env.gamma0)

@@ -17,7 +17,6 @@ import os
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
-import numpy as np
 
 from .files import json_text
 
@@ -123,19 +122,9 @@ def _entry_ok(data) -> bool:
 
 def episode_from_record(record: dict, violation: Sequence[float]):
     """The Episode a trial record describes (to draw it again and to carry on from it)."""
-    from .episode import Episode
+    from .episode import episode_from_dict
 
-    e = record["episode"]
-    return Episode(
-        environment=e["environment"], gamma=dict(e["gamma"]), obstacle_types=tuple(e["obstacle_types"]),
-        states=np.array(e["states"], dtype=float).reshape(-1, 4),
-        inputs=np.array(e["inputs"], dtype=float).reshape(-1, 2),
-        clearance=np.array(e["clearance"], dtype=float).reshape(len(e["states"]), -1),
-        reached_goal=bool(e["reached_goal"]), violation=np.array(violation, dtype=float),
-        iterations=np.array(e["iterations"], dtype=int), step_seconds=np.array(e["step_solve_seconds"], dtype=float),
-        cost=float(e["closed_loop_cost"] if e["closed_loop_cost"] is not None else float("nan")),
-        wall_seconds=float(e.get("wall_seconds") or 0.0),
-    )
+    return episode_from_dict(record["episode"], violation)
 
 
 class Restorer:
