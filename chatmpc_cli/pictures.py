@@ -83,12 +83,13 @@ def draw(job: PictureJob) -> dict[str, str]:
     return dict(job.paths)
 
 
-def draw_run(env: Environment, episode, out: Path) -> Path:
-    """The map of a one-shot run, named and labelled by its gammas."""
+def draw_run(env: Environment, episode, out: Path, path: Path | None = None) -> Path:
+    """The map of a one-shot run, named (unless ``path`` is given: the name
+    :func:`run_picture_path` gave, checked before the run) and labelled by its gammas."""
     from .render import plot_map
 
     d = drawing_of(0, run_name(dict(episode.gamma)), episode)
-    return plot_map(env, [d], run_picture_path(out, env, dict(episode.gamma)))
+    return plot_map(env, [d], path or run_picture_path(out, env, dict(episode.gamma)))
 
 
 def draw_trials(env: Environment, trials: Sequence, paths: dict[str, Path],
