@@ -41,10 +41,29 @@ def leave_on_signals() -> None:
     def handler(number, frame):
         for s in (signal.SIGTERM, signal.SIGHUP):
             signal.signal(s, signal.SIG_IGN)
-        raise Leave({signal.SIGTERM: "terminated", signal.SIGHUP: "hung up"}.get(number, "signal"), number)
+        leave = Leave({signal.SIGTERM: "terminated", signal.SIGHUP: "hung up"}.get(number, "signal"), number)
+        if not _leave_prompt(leave):
+            raise leave
 
     for s in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, handler)
+
+
+def _leave_prompt(leave: Leave) -> bool:
+    """End a running prompt_toolkit prompt with `leave`, raised from its prompt() call.
+
+    Raised straight from the handler, the exception may land inside one of the
+    event loop's callbacks; asyncio then reports it as an "unhandled exception
+    in event loop" and prompt_toolkit waits for Enter instead of leaving."""
+    if "prompt_toolkit" not in sys.modules:
+        return False
+    from prompt_toolkit.application.current import get_app_or_none
+
+    app = get_app_or_none()
+    if app is None or not app.is_running or app.future is None or app.future.done():
+        return False
+    app.loop.call_soon_threadsafe(lambda: app.future.done() or app.exit(exception=leave))
+    return True
 
 
 def is_terminal(stdin=None) -> bool:

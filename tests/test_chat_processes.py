@@ -107,6 +107,25 @@ def test_a_chat_on_a_terminal_leaves_nothing_running_whatever_ends_it(tmp_path, 
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("delay", [0.0, 0.02, 0.05, 0.1])
+def test_a_signal_while_keys_arrive_still_ends_the_chat(tmp_path, delay):
+    """SIGTERM while the line editor is busy with typed keys: the chat leaves as on /quit
+    (raised inside one of the event loop's callbacks, it used to stop at "Press ENTER to continue")."""
+    out = tmp_path / "out"
+    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm"}
+    child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
+                          cwd=str(tmp_path), env=env, encoding="utf-8", timeout=120, dimensions=(50, 100))
+    child.expect("chatmpc>")
+    child.send("keep away from the vase please " * 20)
+    time.sleep(delay)
+    os.kill(child.pid, signal.SIGTERM)
+    child.expect(pexpect.EOF, timeout=60)
+    child.close()
+    assert child.exitstatus == 128 + signal.SIGTERM
+    assert "Press ENTER" not in child.before
+    assert "terminated: profile saved" in child.before
+
+
 @pytest.mark.parametrize("name", ["SIGKILL", "SIGTERM", "quit"])
 def test_a_chat_on_a_pipe_leaves_nothing_running(tmp_path, name):
     out = tmp_path / "out"
