@@ -235,11 +235,11 @@ def read_set(name):
 # (python benchmarks/interpreter.py), the test set is held out.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
-    ("dev", 0.97, 3, 0.05),
-    ("dev2", 0.94, 6, 0.06),
+    ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 1.2 %
+    ("dev2", 0.955, 3, 0.05),         # measured 96.7 %, 2, 2.9 %
     pytest.param("test", 0.97, 0, 0.05, marks=pytest.mark.xfail(
         reason="the target (97 % exact, 0 reversed) is not met on the held-out test set yet: measured "
-               "91.9 % exact, 6 reversed entries, 4.5 % asked (python benchmarks/interpreter.py)", strict=False)),
+               "91.9 % exact, 7 reversed entries, 2.8 % asked (python benchmarks/interpreter.py)", strict=False)),
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)
