@@ -91,3 +91,174 @@ def test_multiplicative_steps_undo_each_other_inside_the_bounds(g, d):
     up, _ = update_theta({"a": g}, {"a": +1}, {"a": d})
     back, _ = update_theta(up, {"a": -1}, {"a": d})
     assert math.isclose(back["a"], g, rel_tol=1e-12)
+
+
+# ------------------------------------------------------------------ the updaters by name
+
+from chatmpc_cli.interpreter import AdaptiveStep, get_updater  # noqa: E402
+from chatmpc_cli.interpreter.updater import UPDATER_NAMES, state_from_dict, state_to_dict  # noqa: E402
+from chatmpc_cli.theta import BOUNDS_TEXT, GAMMA_MAX, GAMMA_MIN  # noqa: E402
+
+PAPER_MARKERS = [{"vase": -1, "toy": 0}, {"vase": 0, "toy": +1}]     # prompts/paper.txt, as read
+
+
+def run(updater, markers, theta, d=D, state=None):
+    """theta after each marker, carrying the updater's state."""
+    path = [dict(theta)]
+    for marker in markers:
+        theta, state, _ = get_updater(updater).update(theta, marker, d, state)
+        path.append(theta)
+    return path, state
+
+
+@pytest.mark.parametrize("name", UPDATER_NAMES)
+def test_every_updater_has_a_name_and_multiplicative_is_the_papers(name):
+    assert get_updater(name).name == name
+    assert get_updater("multiplicative").name == "paper" and get_updater(" Adaptive ").name == "adaptive"
+    with pytest.raises(ValueError, match="expected paper, additive, adaptive"):
+        get_updater("exponential")
+
+
+@pytest.mark.parametrize("name", ["paper", "adaptive"])
+def test_paper_prompts_give_the_papers_theta_sequence(name):
+    path, _ = run(name, PAPER_MARKERS, {"vase": 0.4, "toy": 0.4})
+    assert path == [pytest.approx(t) for t in ({"vase": 0.4, "toy": 0.4}, {"vase": 0.2, "toy": 0.4},
+                                                {"vase": 0.2, "toy": 0.8})]
+
+
+def test_adaptive_halves_the_exponent_each_time_the_marker_reverses():
+    markers = [{"toy": -1}, {"toy": +1}, {"toy": -1}, {"toy": +1}]
+    path, state = run("adaptive", markers, {"toy": 0.4}, {"toy": 2.0})
+    assert [p["toy"] for p in path] == pytest.approx([0.4, 0.2, 0.2 * 2**0.5, 0.2 * 2**0.25, 0.2 * 2**0.375])
+    assert state["toy"] == AdaptiveStep(last=+1, exponent=0.125, run=1)
+    paper, _ = run("paper", markers, {"toy": 0.4}, {"toy": 2.0})
+    assert [p["toy"] for p in paper] == pytest.approx([0.4, 0.2, 0.4, 0.2, 0.4])     # for ever
+
+
+def test_adaptive_steps_grow_back_when_the_wish_lies_beyond_the_bracket():
+    # reversal (step halves), then the same direction three times: the third leaves the bracket
+    markers = [{"toy": -1}, {"toy": +1}, {"toy": +1}, {"toy": +1}, {"toy": +1}]
+    path, state = run("adaptive", markers, {"toy": 0.1}, {"toy": 2.0})
+    ratios = [b["toy"] / a["toy"] for a, b in zip(path, path[1:])]
+    assert ratios == pytest.approx([0.5, 2**0.5, 2**0.5, 2.0, 2.0])
+    assert state["toy"].exponent == 1.0
+
+
+def test_adaptive_keeps_one_state_per_type():
+    path, state = run("adaptive", [{"vase": -1, "toy": +1}, {"vase": +1, "toy": +1}],
+                      {"vase": 0.4, "toy": 0.1})
+    assert path[-1] == pytest.approx({"vase": 0.2 * 2**0.5, "toy": 0.4})
+    assert state["vase"].exponent == 0.5 and state["toy"].exponent == 1.0
+
+
+@given(st.floats(min_value=-4.0, max_value=-0.1), st.floats(min_value=0.05, max_value=0.5))
+def test_adaptive_reaches_any_band_of_a_monotone_response_and_paper_need_not(centre, width):
+    """A monotone response c(gamma) = -log(gamma) and a user who says -1 below the band
+    and +1 above it: adaptive's bisection gets in; the paper's rule only visits 0.4 * 2**k."""
+    low, high = -centre - width / 2, -centre + width / 2
+
+    def reach(name, budget=40):
+        theta, state = {"t": 0.4}, None
+        for k in range(budget + 1):
+            c = -math.log(theta["t"])
+            if low <= c <= high:
+                return k
+            s = -1 if c < low else +1
+            if theta["t"] == (GAMMA_MIN if s < 0 else GAMMA_MAX):
+                return None
+            theta, state, _ = get_updater(name).update(theta, {"t": s}, {"t": 2.0}, state)
+        return None
+
+    steps = reach("adaptive")
+    assert steps is not None and steps <= 20
+    on_grid = any(low <= -math.log(0.4 * 2.0**k) <= high for k in range(-6, 2))
+    if not on_grid:
+        assert reach("paper") is None
+
+
+@given(st.sampled_from(UPDATER_NAMES), st.floats(min_value=0.001, max_value=1.0), st.sampled_from([-1, 1]),
+       st.floats(min_value=1.01, max_value=4.0), st.integers(-1, 1), st.floats(min_value=1 / 64, max_value=1.0),
+       st.integers(0, 5))
+def test_no_updater_moves_gamma_against_its_marker(name, gamma, s, d, last, exponent, runs):
+    """Wherever gamma starts (even below GAMMA_MIN, as in an old profile) and whatever the state."""
+    state = {"t": AdaptiveStep(last, exponent, runs)}
+    theta, new_state, _ = get_updater(name).update({"t": gamma}, {"t": s}, {"t": d}, state)
+    assert theta["t"] <= gamma if s < 0 else theta["t"] >= gamma
+    if GAMMA_MIN <= gamma:
+        assert GAMMA_MIN <= theta["t"] <= GAMMA_MAX
+    assert set(new_state) <= {"t"}
+
+
+def test_state_round_trips_and_bad_state_is_refused():
+    state = {"glass table": AdaptiveStep(-1, 0.25, 2)}
+    assert state_from_dict(state_to_dict(state)) == state
+    with pytest.raises(ValueError, match="updater_state.vase.exponent"):
+        state_from_dict({"vase": {"last": 1, "exponent": 0, "run": 1}})
+    with pytest.raises(ValueError, match="updater_state.vase.last"):
+        state_from_dict({"vase": {"last": 2}})
+
+
+def test_additive_steps_by_its_own_constant_not_the_papers_ratio():
+    additive = get_updater("additive")
+    assert additive.constants({"vase": 2.0}) == {"vase": 0.1}
+    assert additive.constants({"vase": 2.0}, 0.05) == {"vase": 0.05}
+    assert get_updater("adaptive").constants({"vase": 1.5}) == {"vase": 1.5}
+
+
+# ------------------------------------------------------------------ issue: the updater's bounds
+
+@pytest.mark.parametrize("name", UPDATER_NAMES)
+def test_keep_away_below_gamma_min_never_raises_gamma(name):
+    """gamma_min = 0.5 and gamma = 0.4: "keep away" (-1) leaves 0.4, it is not lifted to 0.5."""
+    theta, _, notes = get_updater(name).update({"vase": 0.4}, {"vase": -1}, {"vase": 2.0}, gamma_min=0.5)
+    assert theta["vase"] == 0.4
+    assert "already below its lower bound 0.5, so it stays" in notes[0]
+
+
+@pytest.mark.parametrize("name", UPDATER_NAMES)
+def test_after_a_gamma_below_gamma_min_minus_one_never_raises_it(name):
+    low = GAMMA_MIN / 2                    # as /set vase=0.005 once allowed, or an old profile holds
+    theta, _, _ = get_updater(name).update({"vase": low}, {"vase": -1}, {"vase": 2.0})
+    assert theta["vase"] == low
+    theta, _, _ = get_updater(name).update({"vase": low}, {"vase": +1}, {"vase": 2.0})
+    assert theta["vase"] > low
+
+
+def test_the_real_interpreter_reading_keep_away_never_raises_gamma():
+    from chatmpc_cli.interpreter import Interpreter
+
+    result = Interpreter(("vase", "toy")).interpret("Keep away from the vase.", {"vase": 0.4, "toy": 0.4},
+                                                    {"vase": 2.0, "toy": 2.0}, gamma_min=0.5)
+    assert result.marker["vase"] == -1
+    assert result.gamma_after["vase"] == 0.4 and "stays" in result.note
+
+
+def test_set_profiles_and_gamma_option_use_gamma_min(tmp_path):
+    import json
+
+    from chatmpc_cli.chat import HELP
+    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.session import Session, SessionError
+    from conftest import chatmpc
+
+    env = load_environment("A")
+    session = Session(env, draw=False)
+    with pytest.raises(SessionError, match=re_escape(BOUNDS_TEXT)):
+        session.set_gamma("vase", GAMMA_MIN / 2)
+    assert session.set_gamma("vase", GAMMA_MIN).gamma_after["vase"] == GAMMA_MIN
+    assert BOUNDS_TEXT in HELP
+
+    profile = tmp_path / "profile.json"
+    profile.write_text(json.dumps({"format": 1, "theta": {"vase": GAMMA_MIN / 2, "toy": 0.4}}))
+    resumed = Session(env, profile=profile, draw=False)
+    assert resumed.theta["vase"] == GAMMA_MIN
+    assert any(f"raised to the lower bound {GAMMA_MIN:g}" in n for n in resumed.notes)
+
+    result = chatmpc("run", "--env", "A", "--gamma", f"vase={GAMMA_MIN / 2}", cwd=tmp_path)
+    assert result.returncode == 2 and f"must lie in {BOUNDS_TEXT}" in result.stderr
+
+
+def re_escape(text: str) -> str:
+    import re
+
+    return re.escape(text)

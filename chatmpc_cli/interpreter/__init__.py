@@ -49,7 +49,9 @@ from .examples import CLASSES, MARKER_OF_CLASS, load_examples, parse_marker
 from .extractor import CONFIDENCE_THRESHOLD, Clause, Intent, Interpretation, Interpreter
 from .mentions import Mention, find_mentions
 from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, strip_negation
-from .updater import MODES, update_theta
+from .updater import (
+    DEFAULT_UPDATER, MODES, UPDATER_NAMES, AdaptiveStep, Update, Updater, get_updater, update_theta,
+)
 
 __all__ = [
     "CLASSES", "CONFIDENCE_THRESHOLD", "MARKER_OF_CLASS", "MAX_PROMPT_CHARS", "MODES", "PLACEHOLDER",
@@ -57,4 +59,5 @@ __all__ = [
     "ModelError", "PromptError", "Unit", "check_prompt", "data_path", "default_model_path", "features",
     "find_mentions", "load_embedder", "load_examples", "parse_marker", "split_units", "strip_negation",
     "update_theta", "_CLASSIFIERS", "_example_embeddings",
+    "AdaptiveStep", "DEFAULT_UPDATER", "UPDATER_NAMES", "Update", "Updater", "get_updater",
 ]

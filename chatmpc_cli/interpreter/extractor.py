@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -16,7 +16,7 @@ from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, load_examples
 from .mentions import _is_generic
 from .text import check_prompt, strip_negation
-from .updater import update_theta
+from .updater import Updater, UpdateState, get_updater, state_to_dict
 
 CONFIDENCE_THRESHOLD = 0.5
 
@@ -50,15 +50,19 @@ class Interpretation:
     gamma_before: Mapping[str, float]
     gamma_after: Mapping[str, float]
     note: str
+    state: UpdateState = field(default_factory=dict)    # the updater's state after this step
 
     def as_dict(self) -> dict:
-        return {
+        out = {
             "prompt": self.prompt,
             "marker": dict(self.marker),
             "gamma_before": dict(self.gamma_before),
             "gamma_after": dict(self.gamma_after),
             "note": self.note,
         }
+        if self.state:
+            out["updater_state"] = state_to_dict(self.state)
+        return out
 
 
 _DIRECTION = {-1: "keep further away", +1: "may come closer"}
@@ -183,15 +187,20 @@ class Interpreter:
         prompt: str,
         theta: Mapping[str, float],
         update_constant: Mapping[str, float],
-        mode: str = "multiplicative",
+        mode: "str | Updater" = "multiplicative",
         gamma_min: float = GAMMA_MIN,
+        state: UpdateState | None = None,
     ) -> Interpretation:
-        """f_up(f_int(prompt), theta): one step of the personalization loop."""
+        """f_up(f_int(prompt), theta): one step of the personalization loop.
+
+        ``mode`` is an updater or its name (updater.py); ``state`` is the
+        updater's state before this step (the adaptive rule's per-type steps)."""
         missing = [t for t in self.types if t not in theta or t not in update_constant]
         if missing:
             raise ValueError(f"no gamma or update constant for type {missing[0]!r}")
         intent = self.extract(prompt)
         before = {t: float(theta[t]) for t in self.types}
-        after, bound_notes = update_theta(before, intent.marker, update_constant, mode, gamma_min)
+        after, new_state, bound_notes = get_updater(mode).update(before, intent.marker, update_constant, state,
+                                                                 gamma_min)
         note = "; ".join([intent.note] + bound_notes) if bound_notes else intent.note
-        return Interpretation(intent.prompt, dict(intent.marker), before, after, note)
+        return Interpretation(intent.prompt, dict(intent.marker), before, after, note, new_state)

@@ -1,13 +1,39 @@
-"""The parameter updater f_up."""
+"""The parameter updater f_up: how an update marker moves theta.
+
+Three rules, each an :class:`Updater` with a name (``get_updater(name)``):
+
+``paper``
+    theta <- pow(d, s) * theta, the paper's rule (d = update_constant, a ratio
+    above 1; 2 by default).  Between its grid points gamma0 * d**k nothing can
+    be reached: a user whose wish lies between two of them is sent back and
+    forth for ever.
+``additive``
+    theta <- theta + d * s, with d a step in gamma (``ADDITIVE_STEP`` unless a
+    constant is given: an environment's update_constant is the paper's ratio).
+``adaptive``
+    the paper's step until a type's marker reverses direction; then the
+    exponent of that type's step halves (gamma <- gamma * d**(s * e), e = 1,
+    1/2, 1/4, ...): a bisection in log gamma that brackets a monotone response
+    and reaches any band of it.  When the marker keeps its direction for more
+    than two prompts after a reversal, the wish lies outside the bracket (it
+    moved, or the response is not monotone) and the exponent doubles again,
+    up to 1.  The per-type state is an :class:`AdaptiveStep`.
+
+Every rule keeps gamma within [gamma_min, gamma_max] (theta.py), and none
+ever moves a gamma against its marker, wherever the gamma starts.
+"""
 
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from dataclasses import asdict, dataclass
+from typing import Any, Mapping, NamedTuple
 
 from ..theta import GAMMA_MAX, GAMMA_MIN
 
 MODES = ("multiplicative", "additive")
+ADDITIVE_STEP = 0.1
+MIN_EXPONENT = 1.0 / 64
 
 
 def update_theta(
@@ -43,9 +69,7 @@ def update_theta(
             new[t] = gamma
             continue
         d = float(update_constant[t])
-        if not (math.isfinite(d) and d > (1 if mode == "multiplicative" else 0)):
-            need = "above 1 for the multiplicative rule" if mode == "multiplicative" else "positive"
-            raise ValueError(f"update constant for {t!r} must be {need}; got {d:g}")
+        check_constant(t, d, mode)
         proposed = gamma * d**s if mode == "multiplicative" else gamma + d * s
         bounded = min(max(proposed, gamma_min), gamma_max)
         value = min(gamma, bounded) if s < 0 else max(gamma, bounded)
@@ -57,3 +81,146 @@ def update_theta(
             notes.append(f"{t}: gamma would be {proposed:.4g}, held at the {which} bound {bound:g}")
         new[t] = value
     return new, notes
+
+
+def check_constant(name: str, d: float, mode: str = "multiplicative") -> None:
+    """Raise ValueError unless d suits the rule: above 1 (a ratio) or positive (a step)."""
+    if not (math.isfinite(d) and d > (1 if mode == "multiplicative" else 0)):
+        need = "above 1 for the multiplicative rule" if mode == "multiplicative" else "positive"
+        raise ValueError(f"update constant for {name!r} must be {need}; got {d:g}")
+
+
+@dataclass(frozen=True)
+class AdaptiveStep:
+    """What the adaptive rule remembers of one type."""
+
+    last: int = 0              # the last non-zero marker
+    exponent: float = 1.0      # the step is d ** exponent
+    run: int = 0               # prompts in the direction of ``last`` since it last reversed
+
+    def after(self, s: int) -> "AdaptiveStep":
+        """The state once marker ``s`` (non-zero) is applied; its exponent is the step taken."""
+        if self.last == -s:
+            return AdaptiveStep(s, max(self.exponent / 2, MIN_EXPONENT), 1)
+        run = self.run + 1
+        grow = self.last == s and run > 2 and self.exponent < 1
+        return AdaptiveStep(s, min(1.0, self.exponent * 2) if grow else self.exponent, run)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "state") -> "AdaptiveStep":
+        """Read a state written by ``to_dict``; ValueError names the field when it is malformed."""
+        if not isinstance(data, dict):
+            raise ValueError(f"field '{where}' must be a mapping")
+        last, exponent, run = data.get("last", 0), data.get("exponent", 1.0), data.get("run", 0)
+        if isinstance(last, bool) or last not in (-1, 0, 1):
+            raise ValueError(f"field '{where}.last' must be -1, 0 or +1; got {last!r}")
+        if isinstance(exponent, bool) or not isinstance(exponent, (int, float)) or not (0 < exponent <= 1):
+            raise ValueError(f"field '{where}.exponent' must be a number in (0, 1]; got {exponent!r}")
+        if isinstance(run, bool) or not isinstance(run, int) or run < 0:
+            raise ValueError(f"field '{where}.run' must be a count; got {run!r}")
+        return cls(int(last), float(exponent), run)
+
+
+UpdateState = Mapping[str, AdaptiveStep]
+
+
+class Update(NamedTuple):
+    """What f_up returns: the new theta, the updater's new state, and remarks on bounds."""
+
+    theta: dict[str, float]
+    state: dict[str, AdaptiveStep]
+    notes: list[str]
+
+
+class Updater:
+    """A rule f_up(theta, marker) with a name; subclasses set ``name`` and ``mode``."""
+
+    name = "paper"
+    mode = "multiplicative"
+    summary = "θ ← pow(d, s) ⊙ θ"
+
+    def constants(self, update_constant: Mapping[str, float], override: float | None = None) -> dict[str, float]:
+        """The update constant per type: ``override`` for every type when given, else the
+        environment's (the paper's ratio d)."""
+        if override is not None:
+            return {t: float(override) for t in update_constant}
+        return {t: float(d) for t, d in update_constant.items()}
+
+    def update(self, theta: Mapping[str, float], marker: Mapping[str, int], update_constant: Mapping[str, float],
+               state: UpdateState | None = None, gamma_min: float = GAMMA_MIN,
+               gamma_max: float = GAMMA_MAX) -> Update:
+        new, notes = update_theta(theta, marker, update_constant, self.mode, gamma_min, gamma_max)
+        return Update(new, dict(state or {}), notes)
+
+    def __repr__(self) -> str:
+        return f"<updater {self.name}>"
+
+
+class PaperUpdater(Updater):
+    pass
+
+
+class AdditiveUpdater(Updater):
+    name = "additive"
+    mode = "additive"
+    summary = "θ ← θ + d ⊙ s"
+
+    def constants(self, update_constant, override=None):
+        step = ADDITIVE_STEP if override is None else float(override)
+        return {t: step for t in update_constant}
+
+
+class AdaptiveUpdater(Updater):
+    name = "adaptive"
+    summary = "θ ← pow(d, e ⊙ s) ⊙ θ, e halving for a type each time its marker reverses"
+
+    def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX):
+        state = dict(state or {})
+        unknown = [t for t in marker if t not in theta]
+        if unknown:
+            raise ValueError(f"the marker names {unknown[0]!r}, which has no gamma")
+        steps, new_state = {}, dict(state)
+        for t in theta:
+            s = int(marker.get(t, 0))
+            if s == 0:
+                continue
+            if s not in (-1, 1):
+                raise ValueError(f"marker entry for {t!r} must be -1, 0 or +1; got {marker.get(t)!r}")
+            d = float(update_constant[t])
+            check_constant(t, d)
+            new_state[t] = state.get(t, AdaptiveStep()).after(s)
+            steps[t] = d ** new_state[t].exponent
+        new, notes = update_theta(theta, marker, {**dict(update_constant), **steps}, "multiplicative",
+                                  gamma_min, gamma_max)
+        return Update(new, new_state, notes)
+
+
+UPDATERS: dict[str, Updater] = {u.name: u for u in (PaperUpdater(), AdditiveUpdater(), AdaptiveUpdater())}
+ALIASES = {"multiplicative": "paper"}
+DEFAULT_UPDATER = "adaptive"
+UPDATER_NAMES = tuple(UPDATERS)
+
+
+def get_updater(name: "str | Updater") -> Updater:
+    """The updater called ``name`` (``multiplicative`` is the paper's); ValueError otherwise."""
+    if isinstance(name, Updater):
+        return name
+    key = ALIASES.get(str(name).strip().lower(), str(name).strip().lower())
+    if key not in UPDATERS:
+        raise ValueError(f"unknown updater {name!r}; expected {', '.join(UPDATER_NAMES)}")
+    return UPDATERS[key]
+
+
+def state_to_dict(state: UpdateState) -> dict:
+    return {t: s.to_dict() for t, s in state.items()}
+
+
+def state_from_dict(data: Any, where: str = "updater_state") -> dict[str, AdaptiveStep]:
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ValueError(f"field '{where}' must be a mapping of type to state")
+    return {str(t): AdaptiveStep.from_dict(v, f"{where}.{t}") for t, v in data.items()}
