@@ -220,10 +220,16 @@ class Controller:
         return self._models[capacity]
 
     # --------------------------------------------------------------- solving
-    def reset(self) -> None:
-        """Forget the warm start (call between episodes)."""
+    def reset(self, solvers: bool = False) -> None:
+        """Forget the warm start (call between episodes).  With ``solvers`` also drop the
+        Clarabel solvers, which keep data from earlier solves: the next episode is then
+        bitwise the same whatever ran before it (a study's users, on any worker)."""
         self._previous_U = None
         self._working = np.zeros((self.N, self.J), bool)
+        if solvers:
+            for model in [*self._models.values(), self._soft]:
+                if model is not None and model.direct is not None:
+                    model.direct.solver = None
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""

@@ -41,6 +41,7 @@ class HistoryEntry:
     undone: bool = False
     undoes: int | None = None                # for kind "undo": the entry it undid
     source: str | None = None                # for kind "env": the environment file
+    updater_state: dict | None = None        # the updater's per-type state before this entry (adaptive steps)
 
     @property
     def changed(self) -> bool:
@@ -101,6 +102,7 @@ class HistoryEntry:
             undone=get("undone", (bool,), False),
             undoes=get("undoes", (int,)),
             source=get("source", (str,)),
+            updater_state=get("updater_state", (dict,)),
         )
 
 
@@ -124,3 +126,35 @@ def _marker(value: Mapping | None, where: str) -> dict[str, int] | None:
             raise HistoryError(f"field '{where}.{t}' must be -1, 0 or +1; got {s!r}")
         out[str(t)] = int(s)
     return out
+
+
+@dataclass(frozen=True)
+class Change:
+    """What one command did to theta: the history entry it made, and remarks."""
+
+    entry: HistoryEntry
+    notes: tuple[str, ...] = ()      # extra remarks (types added, kept, ...)
+
+    @property
+    def kind(self) -> str:
+        return self.entry.kind
+
+    @property
+    def gamma_before(self) -> dict[str, float]:
+        return self.entry.gamma_before
+
+    @property
+    def gamma_after(self) -> dict[str, float]:
+        return self.entry.gamma_after
+
+    @property
+    def marker(self) -> dict[str, int] | None:
+        return self.entry.marker
+
+    @property
+    def note(self) -> str:
+        return self.entry.note
+
+    @property
+    def changed(self) -> bool:
+        return self.entry.changed

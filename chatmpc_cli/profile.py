@@ -10,6 +10,7 @@ from pathlib import Path
 
 from .files import write_atomic
 from .history import HistoryEntry, HistoryError, now
+from .theta import GAMMA_MAX, GAMMA_MIN
 
 PROFILE_FORMAT = 1
 
@@ -34,9 +35,10 @@ class Profile:
     history: tuple[HistoryEntry, ...] = ()
     created: str = field(default_factory=now)
     environment: str | None = None
+    updater_state: dict = field(default_factory=dict)   # the adaptive updater's steps per type
 
     def to_dict(self) -> dict:
-        return {
+        out = {
             "format": PROFILE_FORMAT,
             "created": self.created,
             "updated": now(),
@@ -45,6 +47,9 @@ class Profile:
             "gamma0": dict(self.gamma0),
             "history": [h.to_dict() for h in self.history],
         }
+        if self.updater_state:
+            out["updater_state"] = dict(self.updater_state)
+        return out
 
 
 def read_profile(path: Path) -> Profile:
@@ -92,12 +97,16 @@ def read_profile(path: Path) -> Profile:
         raise ProfileError(f"profile {path}: {exc}", "backup") from None
     created = data.get("created")
     environment = data.get("environment")
+    updater_state = data.get("updater_state", {})
+    if not isinstance(updater_state, dict):
+        raise ProfileError(f"profile {path}: field 'updater_state' must be a mapping of type to state", "backup")
     return Profile(
         theta={str(t): float(g) for t, g in theta.items()},
         gamma0={str(t): float(g) for t, g in gamma0.items()},
         history=entries,
         created=created if isinstance(created, str) and created else now(),
         environment=environment if isinstance(environment, str) else None,
+        updater_state=updater_state,
     )
 
 
@@ -117,3 +126,44 @@ def backup_profile(path: Path) -> Path:
         target = path.with_name(f"{path.name}.bak-{stamp}-{n}")
     os.replace(path, target)
     return target
+
+
+@dataclass(frozen=True)
+class Resumed:
+    """What a session takes from a profile, and what it says about it."""
+
+    theta: dict[str, float]
+    gamma0: dict[str, float]
+    updater_state: dict
+    notes: tuple[str, ...]
+
+
+def resume_profile(profile: Profile, path: Path, env) -> Resumed:
+    """theta from a profile for environment ``env``: each gamma held within the bounds, the
+    updater's state checked; ProfileError when the profile shares no type with env."""
+    from .interpreter.updater import state_from_dict
+
+    theta = profile.theta
+    if not any(t in theta for t in env.types):
+        raise ProfileError(
+            f"profile {path} is for obstacle types {', '.join(theta)}; environment "
+            f"{env.name} has {', '.join(env.types)} (choose another --profile or --env)",
+            "refuse",
+        )
+    try:
+        state_from_dict(profile.updater_state, "updater_state")
+        for k, h in enumerate(profile.history):
+            state_from_dict(h.updater_state, f"history[{k}].updater_state")
+    except ValueError as exc:
+        raise ProfileError(f"profile {path}: {exc}", "backup") from None
+    held = {t: min(max(g, GAMMA_MIN), GAMMA_MAX) for t, g in theta.items()}
+    shown = ", ".join(f"{t}={g:.4g}" for t, g in held.items())
+    trials = sum(1 for h in profile.history if h.trial is not None)
+    notes = [f"resumed profile {path} ({trials} trials): θ {shown}"]
+    raised = [t for t, g in theta.items() if g < GAMMA_MIN]
+    if raised:
+        notes.append(f"γ of {', '.join(raised)} raised to the lower bound {GAMMA_MIN:g}")
+    others = [t for t in theta if t not in env.types]
+    if others:
+        notes.append(f"kept for other environments: {', '.join(others)} (not in environment {env.name})")
+    return Resumed(held, {**held, **profile.gamma0}, dict(profile.updater_state), tuple(notes))

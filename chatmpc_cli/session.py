@@ -2,10 +2,15 @@
 
 A :class:`Session` holds the current environment, the parameter theta (one
 barrier rate gamma per obstacle type), the trials run so far in each
-environment, and the history of every change of theta (``history.py``).  With
-a profile path the history and theta are kept in a JSON profile
+environment, and the history of every change of theta (``history.py``).  A
+prompt goes through the intent extractor f_int (``interpreter``) and the
+session's parameter updater f_up (``interpreter/updater.py``: paper, additive
+or adaptive, whose per-type state the session keeps).  With a profile path the
+history, theta and the updater's state are kept in a JSON profile
 (``profile.py``), rewritten atomically after every change, so a later session
-can resume where this one stopped.  Pictures are drawn by ``pictures.py``.
+can resume where this one stopped.  The controllers and the interpreter come
+from ``parts.py``, pictures from ``pictures.py``, outcome feedback from
+``outcome.py``.
 
 Nothing here prints: every method returns what happened, and the terminal
 front end (``chat.py``) or the batch command (``replay``) shows it.
@@ -14,14 +19,15 @@ front end (``chat.py``) or the batch command (``replay``) shows it.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
-from .history import HistoryEntry, now
+from .history import Change, HistoryEntry, now
+from .outcome import of_trials
+from .parts import Parts
 from .pictures import PictureWorker, _usable_cpus, draw_trials, picture_paths
-from .profile import Profile, ProfileError, backup_profile, read_profile, write_profile
+from .profile import Profile, ProfileError, backup_profile, read_profile, resume_profile, write_profile
 from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 from .trial import Trial
 
@@ -36,44 +42,13 @@ class SessionError(ValueError):
     """A request the session cannot carry out; the message says why, in one line."""
 
 
-@dataclass(frozen=True)
-class Change:
-    """What one command did to theta: the history entry it made, and remarks."""
-
-    entry: HistoryEntry
-    notes: tuple[str, ...] = ()      # extra remarks (types added, kept, ...)
-
-    @property
-    def kind(self) -> str:
-        return self.entry.kind
-
-    @property
-    def gamma_before(self) -> dict[str, float]:
-        return self.entry.gamma_before
-
-    @property
-    def gamma_after(self) -> dict[str, float]:
-        return self.entry.gamma_after
-
-    @property
-    def marker(self) -> dict[str, int] | None:
-        return self.entry.marker
-
-    @property
-    def note(self) -> str:
-        return self.entry.note
-
-    @property
-    def changed(self) -> bool:
-        return self.entry.changed
-
-
 class Session:
     """The personalization loop over one or more environments.
 
     ``theta`` holds a gamma for every obstacle type seen in this session (or
-    its profile); each environment uses the gammas of its own types.  One
-    Controller is built per environment and one Interpreter is shared.
+    its profile); each environment uses the gammas of its own types.  The
+    controllers and the interpreter are ``parts`` (one controller per
+    environment, one interpreter shared), which sessions may share.
     """
 
     def __init__(
@@ -88,10 +63,18 @@ class Session:
         loader: Callable[[str], Environment] = load_environment,
         draw: bool = True,
         parallel_pictures: bool = False,
+        parts: Parts | None = None,
+        updater: str | None = None,
+        update_constant: float | None = None,
     ):
+        from .interpreter.updater import DEFAULT_UPDATER, get_updater
+
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
-        self.model = model
+        self.parts = parts if parts is not None else Parts(model, interpreter)
+        self.updater = get_updater(updater or DEFAULT_UPDATER)
+        self.update_constant = update_constant     # one d for every type, instead of the environment's
+        self.update_state: dict = {}               # the updater's per-type state (adaptive steps)
         self.runner = runner
         self.loader = loader
         self.draw = draw
@@ -102,9 +85,6 @@ class Session:
         self.history: list[HistoryEntry] = []
         self.created = now()
         self.notes: list[str] = []      # remarks from opening (profile resumed, types added)
-        self._controllers: dict[str, object] = {}
-        self._interpreters: dict[tuple[str, ...], object] = {}
-        self._base_interpreter = interpreter
         self._pending: int | None = None   # history entry waiting for its trial
         self._key = self._register(env)
 
@@ -124,29 +104,10 @@ class Session:
     # ---------------------------------------------------------------- opening
 
     def _resume(self, profile: Profile) -> None:
-        theta = profile.theta
-        shared = [t for t in self.env.types if t in theta]
-        if not shared:
-            raise ProfileError(
-                f"profile {self.profile_path} is for obstacle types {', '.join(theta)}; environment "
-                f"{self.env.name} has {', '.join(self.env.types)} (choose another --profile or --env)",
-                "refuse",
-            )
-        self.theta = {t: min(max(g, GAMMA_MIN), GAMMA_MAX) for t, g in theta.items()}
-        self.gamma0 = {**self.theta, **profile.gamma0}
-        self.history = list(profile.history)
-        self.created = profile.created
-        shown = ", ".join(f"{t}={g:.4g}" for t, g in self.theta.items())
-        trials = sum(1 for h in self.history if h.trial is not None)
-        self.notes.append(f"resumed profile {self.profile_path} ({trials} trials): θ {shown}")
-        raised = [t for t, g in theta.items() if g < GAMMA_MIN]
-        if raised:
-            self.notes.append(f"γ of {', '.join(raised)} raised to the lower bound {GAMMA_MIN:g}")
-        others = [t for t in theta if t not in self.env.types]
-        if others:
-            self.notes.append(
-                f"kept for other environments: {', '.join(others)} (not in environment {self.env.name})"
-            )
+        resumed = resume_profile(profile, self.profile_path, self.env)
+        self.theta, self.gamma0, self.update_state = resumed.theta, resumed.gamma0, _state(resumed.updater_state, "")
+        self.history, self.created = list(profile.history), profile.created
+        self.notes.extend(resumed.notes)
 
     def _adopt_types(self, env: Environment) -> str:
         """Give theta a gamma for every type of env it lacks (env's gamma0); say which."""
@@ -178,24 +139,16 @@ class Session:
     def current_trials(self) -> list[Trial]:
         return self.trials[self._key]
 
-    def controller(self, env: Environment | None = None):
-        from .controller import Controller
+    @property
+    def update_constants(self) -> dict[str, float]:
+        """The updater's constant d per type of the current environment."""
+        return self.updater.constants(self.env.update_constant, self.update_constant)
 
-        env = env or self.env
-        if env.source not in self._controllers:
-            self._controllers[env.source] = Controller(env)
-        return self._controllers[env.source]
+    def controller(self, env: Environment | None = None):
+        return self.parts.controller(env or self.env)
 
     def interpreter(self, types: Sequence[str] | None = None):
-        types = tuple(types or self.env.types)
-        if types not in self._interpreters:
-            base = self._base_interpreter
-            if base is None:
-                from .interpreter import Interpreter
-
-                base = self._base_interpreter = Interpreter(types, model=self.model)
-            self._interpreters[types] = base if tuple(base.types) == types else base.with_types(types)
-        return self._interpreters[types]
+        return self.parts.interpreter(tuple(types or self.env.types))
 
     def load_model(self) -> None:
         """Load the sentence model now (raises the interpreter's ModelError)."""
@@ -203,27 +156,30 @@ class Session:
 
     # ---------------------------------------------------------------- changes
 
-    def _record(self, kind: str, before: Mapping[str, float], *, notes: Sequence[str] = (), **fields) -> Change:
+    def _record(self, kind: str, before: Mapping[str, float], *, notes: Sequence[str] = (), state_before=None,
+                **fields) -> Change:
+        from .interpreter.updater import state_to_dict
+
+        state = state_to_dict(state_before) if state_before else None
         entry = HistoryEntry(
             index=len(self.history) + 1, kind=kind, environment=self.env.name, gamma_before=dict(before),
-            gamma_after=dict(self.theta), time=now(), **fields,
+            gamma_after=dict(self.theta), time=now(), updater_state=state, **fields,
         )
         self.history.append(entry)
         self._pending = len(self.history) - 1
         self.save()
         return Change(entry, tuple(notes))
 
-    def interpret(self, prompt: str):
-        """Only interpret: marker and theta after, without changing anything."""
-        interpreter = self.interpreter()
-        return interpreter.interpret(prompt, self.gamma, self.env.update_constant)
-
     def prompt(self, prompt: str) -> Change:
-        """Interpret one sentence and update theta (raises the interpreter's PromptError)."""
-        result = self.interpret(prompt)
-        before = dict(self.theta)
-        self.theta.update(result.gamma_after)
-        return self._record("prompt", before, prompt=result.prompt, marker=dict(result.marker), note=result.note)
+        """f_int then f_up: read one sentence and update theta (raises the interpreter's PromptError)."""
+        intent = self.interpreter().extract(prompt)
+        after, state, notes = self.updater.update(self.gamma, intent.marker, self.update_constants, self.update_state)
+        before, state_before = dict(self.theta), self.update_state
+        self.theta.update(after)
+        self.update_state = state
+        note = "; ".join([intent.note, *notes]) if notes else intent.note
+        return self._record("prompt", before, prompt=intent.prompt, marker=dict(intent.marker), note=note,
+                            state_before=state_before)
 
     def set_gamma(self, name: str, value: float) -> Change:
         """Set one type's gamma directly (``/set vase=0.3``); the type's case does not matter."""
@@ -236,15 +192,17 @@ class Session:
         problem = gamma_problem(value)
         if problem:
             raise SessionError(f"gamma for {t} {problem}")
-        before = dict(self.theta)
+        before, state_before = dict(self.theta), self.update_state
         self.theta[t] = float(value)
-        return self._record("set", before, note=f"{t} set to {value:g}")
+        self.update_state = {k: v for k, v in state_before.items() if k != t}   # a new start for t's steps
+        return self._record("set", before, note=f"{t} set to {value:g}", state_before=state_before)
 
     def reset(self) -> Change:
         """theta back to gamma0 (the start values of every type)."""
-        before = dict(self.theta)
+        before, state_before = dict(self.theta), self.update_state
         self.theta = {t: self.gamma0.get(t, g) for t, g in self.theta.items()}
-        return self._record("reset", before, note="θ back to gamma0")
+        self.update_state = {}
+        return self._record("reset", before, note="θ back to gamma0", state_before=state_before)
 
     def undo(self) -> Change:
         """theta back to what it was before the last change still in effect; that
@@ -255,15 +213,16 @@ class Session:
                 break
         else:
             raise SessionError("nothing to undo")
-        before = dict(self.theta)
+        before, state_before = dict(self.theta), self.update_state
         for t, g in entry.gamma_before.items():
             if t in self.theta:
                 self.theta[t] = min(max(g, GAMMA_MIN), GAMMA_MAX)
+        self.update_state = _state(entry.updater_state, f"history[{k}].updater_state")
         self.history[k] = entry.marked_undone()
         what = f"“{entry.prompt}”" if entry.prompt else f"/{entry.kind}"
         trial = entry.trial_number
         at = f" (the change before Trial {trial})" if trial is not None else ""
-        return self._record("undo", before, note=f"undid {what}{at}", undoes=entry.index)
+        return self._record("undo", before, note=f"undid {what}{at}", undoes=entry.index, state_before=state_before)
 
     def switch(self, name_or_path: str) -> Change:
         """Go to another environment, keeping theta (raises ConfigError)."""
@@ -300,13 +259,15 @@ class Session:
         t1 = time.perf_counter()
         note = entry.note if entry is not None else ""
         trial = Trial(len(trials) + 1, self.env.name, gamma, prompt, marker, episode, changed=changed, note=note)
+        asked = marker if entry is not None and entry.kind == "prompt" else None
+        outcome = of_trials(asked, trials[-1] if trials else None, trial, self.env.types)
         trials.append(trial)
         pictures: dict[str, str] = {}
         if draw if draw is not None else self.draw:
             pictures = self.draw_pictures()
         t2 = time.perf_counter()
         trial = Trial(trial.number, trial.environment, trial.gamma, trial.prompt, trial.marker, episode,
-                      pictures, changed, note, {"episode": t1 - t0, "pictures": t2 - t1})
+                      pictures, changed, note, {"episode": t1 - t0, "pictures": t2 - t1}, outcome)
         trials[-1] = trial
         if entry is None:
             self._record("start", self.theta, note="no prompt")
@@ -336,13 +297,22 @@ class Session:
     # ---------------------------------------------------------------- profile
 
     def to_profile(self) -> Profile:
-        return Profile(dict(self.theta), dict(self.gamma0), tuple(self.history), self.created, self.env.name)
+        from .interpreter.updater import state_to_dict
+
+        return Profile(dict(self.theta), dict(self.gamma0), tuple(self.history), self.created, self.env.name,
+                       state_to_dict(self.update_state))
 
     def save(self) -> Path | None:
         """Rewrite the profile atomically (no-op without a profile path)."""
         if self.profile_path is None:
             return None
         return write_profile(self.profile_path, self.to_profile())
+
+
+def _state(data, where: str) -> dict:
+    from .interpreter.updater import state_from_dict
+
+    return state_from_dict(data, where)
 
 
 def open_session(env: Environment, profile: Path | None, **kwargs) -> tuple[Session, list[str]]:

@@ -25,6 +25,7 @@ class Trial:
     changed: bool = True             # did theta change since the previous trial here
     note: str = ""
     seconds: dict[str, float] = field(default_factory=dict)   # episode, pictures
+    outcome: dict = field(default_factory=dict)   # type -> outcome.Outcome of the prompt before this trial
 
     @property
     def label(self) -> str:

@@ -15,7 +15,7 @@ import pytest
 
 from chatmpc_cli import files as files_module
 from chatmpc_cli.environment import ConfigError, load_environment
-from chatmpc_cli.interpreter import Interpretation, PromptError, check_prompt, update_theta
+from chatmpc_cli.interpreter import Intent, Interpretation, PromptError, check_prompt, update_theta
 from chatmpc_cli.files import write_atomic
 from chatmpc_cli.profile import PROFILE_FORMAT, ProfileError, read_profile
 from chatmpc_cli.replay import PromptFileError, markdown_report, read_prompt_file
@@ -39,7 +39,7 @@ class KeywordInterpreter:
     def with_types(self, types):
         return KeywordInterpreter(types)
 
-    def interpret(self, prompt, theta, update_constant, mode="multiplicative", gamma_min=0.01):
+    def extract(self, prompt):
         text = check_prompt(prompt)
         marker = {t: 0 for t in self.types}
         for t in self.types:
@@ -47,6 +47,11 @@ class KeywordInterpreter:
                 marker[t] = -1
             elif f"closer to the {t}" in text:
                 marker[t] = +1
+        return Intent(text, marker, "no change" if not any(marker.values()) else "ok")
+
+    def interpret(self, prompt, theta, update_constant, mode="multiplicative", gamma_min=0.01):
+        intent = self.extract(prompt)
+        text, marker = intent.prompt, intent.marker
         before = {t: float(theta[t]) for t in self.types}
         after, notes = update_theta(before, marker, update_constant, mode, gamma_min)
         note = "; ".join(notes) or ("no change" if not any(marker.values()) else "ok")

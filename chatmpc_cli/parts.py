@@ -1,0 +1,54 @@
+"""The built parts the personalization loop runs on: controllers C_θ and the interpreter A.
+
+Building them is the slow part (a controller compiles its subproblems, the
+interpreter loads the sentence model), so they are built once and shared: one
+controller per environment file, one interpreter whose model and classifier
+serve every set of obstacle types.  A :class:`Session` holds a ``Parts``; the
+study's workers keep one per process.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Sequence
+
+if TYPE_CHECKING:
+    from .environment import Environment
+
+
+class Parts:
+    """Controllers by environment source and interpreters by obstacle types, built on first use.
+
+    ``interpreter`` is any object with the Interpreter's ``types``,
+    ``with_types``, ``load`` and ``extract`` (a stand-in in tests, the oracle
+    in studies); without one the real Interpreter is built with ``model``.
+    """
+
+    def __init__(self, model: str | None = None, interpreter=None):
+        self.model = model
+        self._base_interpreter = interpreter
+        self._controllers: dict[str, object] = {}
+        self._interpreters: dict[tuple[str, ...], object] = {}
+
+    def controller(self, env: "Environment"):
+        """The controller for ``env`` (one per environment file)."""
+        if env.source not in self._controllers:
+            from .controller import Controller
+
+            self._controllers[env.source] = Controller(env)
+        return self._controllers[env.source]
+
+    def interpreter(self, types: Sequence[str]):
+        """The interpreter for these obstacle types, sharing the model and classifier."""
+        types = tuple(types)
+        if types not in self._interpreters:
+            base = self._base_interpreter
+            if base is None:
+                from .interpreter import Interpreter
+
+                base = self._base_interpreter = Interpreter(types, model=self.model)
+            self._interpreters[types] = base if tuple(base.types) == types else base.with_types(types)
+        return self._interpreters[types]
+
+    def forget(self, env: "Environment") -> None:
+        """Drop the controller of ``env`` (a study's worker moving on to other environments)."""
+        self._controllers.pop(env.source, None)
