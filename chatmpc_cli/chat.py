@@ -14,10 +14,12 @@ from typing import Callable, Iterator
 from rich.console import Console
 from rich.markup import escape
 
+from . import outcome
 from .environment import ConfigError
 from .session import Change, Session, SessionError
+from .theta import BOUNDS_TEXT
 
-HELP = """\
+HELP = f"""\
 Type a sentence about how the robot should treat an obstacle type, for example
   Separate from the vase.      You don't have to be so careful about the toy.
 Each sentence updates θ (one barrier rate γ per obstacle type; smaller is more
@@ -26,7 +28,7 @@ careful) and, when θ changed, the robot drives again and the pictures are redra
 Commands:
   /help             this text
   /gamma            show θ
-  /set TYPE=VALUE   set one γ directly, VALUE in [0.01, 1]  (e.g. /set glass table=0.3)
+  /set TYPE=VALUE   set one γ directly, VALUE in {BOUNDS_TEXT}  (e.g. /set glass table=0.3)
   /undo             back to θ before the last change
   /reset            θ back to its start values (gamma0)
   /env NAME|PATH    switch environment, keeping θ (e.g. /env B)
@@ -128,8 +130,13 @@ class Chat:
             title += f" ({trial.note})"
         if self.table is not None:
             self.console.print(self.table(env, trial.episode, title=escape(title)))
+        self.show_outcome(trial.outcome)
         for kind, path in trial.pictures.items():
             self.say(f"  {kind:9s} {escape(path)}")
+
+    def show_outcome(self, outcomes) -> None:
+        for line in outcome.session_lines(self.session, outcomes):
+            self.say(f"  {escape(line)}", style=None if line.endswith("as asked.") else "yellow")
 
     def show_theta(self) -> None:
         s = self.session
@@ -157,6 +164,7 @@ class Chat:
             self.trial()
         else:
             self.say("  θ unchanged here: no new trial", style="dim")
+            self.show_outcome(outcome.without_trial(self.session, change))
 
     def sentence(self, text: str) -> None:
         from .interpreter import PromptError

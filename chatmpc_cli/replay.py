@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 from .environment import Environment
+from .outcome import labels
 from .session import Session, Trial
 
 
@@ -60,6 +61,7 @@ def trial_record(trial: Trial, gamma_before: Mapping[str, float] | None = None) 
         "gamma_before": dict(gamma_before) if gamma_before is not None else None,
         "changed": trial.changed,
         "note": trial.note or None,
+        "outcome": labels(trial.outcome) if trial.prompt is not None else None,
         "episode": trial.episode.to_dict(),
     }
 

@@ -36,6 +36,7 @@ def test_paper_prompts_as_json_lines_carry_theta():
         "gamma_before": {"vase": 0.4, "toy": 0.4},
         "gamma_after": {"vase": 0.2, "toy": 0.4},
         "note": first["note"],
+        "updater_state": {"vase": {"last": -1, "exponent": 1.0, "run": 1}},     # the adaptive updater's
     }
     assert second["marker"] == {"vase": 0, "toy": 1}
     assert second["gamma_before"] == {"vase": 0.2, "toy": 0.4}
@@ -66,10 +67,17 @@ def test_nothing_to_change_is_said_in_the_note():
 
 
 def test_additive_update_stops_at_the_lower_bound():
-    result = invoke("--env", "A", "--json", "--update", "additive", "Give the vase much more room.")
+    result = invoke("--env", "A", "--json", "--update", "additive", "--update-constant", "0.5",
+                    "Give the vase much more room.")
     (line,) = json_lines(result.stdout)
     assert line["gamma_after"]["vase"] == pytest.approx(0.01)
     assert "lower bound 0.01" in line["note"]
+
+
+def test_additive_update_steps_by_a_tenth_unless_told():
+    result = invoke("--env", "A", "--json", "--update", "additive", "Give the vase much more room.")
+    (line,) = json_lines(result.stdout)
+    assert line["gamma_after"]["vase"] == pytest.approx(0.3)        # 0.4 - 0.1, not 0.4 - d with d = 2
 
 
 @pytest.mark.parametrize(
@@ -107,6 +115,7 @@ def test_a_folder_that_is_not_a_model_stops_at_once(tmp_path):
     "args, message",
     [
         (["--update", "exponential"], "--update 'exponential'"),
+        (["--update-constant", "0.5"], "--update-constant 0.5"),           # the ratio d must be above 1
         (["--env", "nowhere.yaml"], "no such environment file"),
     ],
 )

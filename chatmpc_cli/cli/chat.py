@@ -8,8 +8,8 @@ from typing import Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, summary_table, \
-    trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, \
+    err_console, fail, load_env, summary_table, trial_runner
 
 
 def chat(
@@ -19,6 +19,8 @@ def chat(
     ),
     out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures (and the default profile)."),
     model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    update: Optional[str] = typer.Option(None, "--update", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
 ) -> None:
     """Personalize the controller by chatting: each sentence updates θ and the robot drives again.
 
@@ -31,13 +33,15 @@ def chat(
     from ..profile import ProfileError
     from ..session import open_session
 
+    updater = check_updater(update, update_constant)
     environment = load_env(env)
     if Path(out).exists() and not Path(out).is_dir():
         fail(f"--out {out}: exists and is not a folder")
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     try:
         session, remarks = open_session(environment, profile_path, out=Path(out), model=model, runner=trial_runner,
-                                        parallel_pictures=True)
+                                        parallel_pictures=True, updater=updater.name,
+                                        update_constant=update_constant)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:

@@ -15,6 +15,10 @@ err_console = Console(stderr=True, highlight=False)
 DEFAULT_OUT = Path("chatmpc-out")
 ENV_HELP = "Environment: A or B (shipped with ChatMPC) or the path of a YAML file."
 MODEL_HELP = "SentenceTransformer model folder or locally cached name (default: all-MiniLM-L6-v2)."
+UPDATE_HELP = ("Parameter updater f_up: paper (θ ← d^s θ), additive (θ + d s) or adaptive (the paper's step, "
+               "halved for a type each time its marker reverses). Default: adaptive.")
+UPDATE_CONSTANT_HELP = ("The update constant d for every type, instead of the environment's update_constant "
+                        "(above 1 for paper and adaptive; a step in γ for additive, default 0.1).")
 
 
 class UsageError(Exception):
@@ -38,6 +42,22 @@ def parse_gamma_options(values: List[str] | None) -> dict[str, float]:
         except ValueError as exc:
             raise UsageError(f"--gamma {exc}") from None
     return out
+
+
+def check_updater(name: str | None, constant: float | None, option: str = "--update"):
+    """The updater named by an option, its constant checked; one-line error, exit 2, otherwise."""
+    from ..interpreter.updater import DEFAULT_UPDATER, UPDATER_NAMES, check_constant, get_updater
+
+    try:
+        updater = get_updater(name or DEFAULT_UPDATER)
+    except ValueError:
+        fail(f"{option} {name!r}: expected {', '.join(UPDATER_NAMES)}")
+    if constant is not None:
+        try:
+            check_constant("every type", float(constant), updater.mode)
+        except ValueError as exc:
+            fail(f"--update-constant {constant:g}: {exc} (updater {updater.name})")
+    return updater
 
 
 def load_env(name: str):

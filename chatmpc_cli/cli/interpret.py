@@ -8,7 +8,8 @@ from typing import List, Optional
 
 import typer
 
-from .common import ENV_HELP, MODEL_HELP, console, err_console, fail, load_env
+from .common import ENV_HELP, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, err_console, \
+    fail, load_env
 
 
 def interpret(
@@ -17,21 +18,23 @@ def interpret(
     ),
     env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
     model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
-    update: str = typer.Option("multiplicative", "--update", help="Parameter updater: multiplicative or additive."),
+    update: Optional[str] = typer.Option(None, "--update", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
 ) -> None:
     """Show how prompts change theta: the update marker and gamma before and after.
 
-    Theta starts at the environment's gamma0 and is carried from one prompt to the next.
+    Theta (and the updater's state) starts at the environment's gamma0 and is
+    carried from one prompt to the next.
     """
     from rich.markup import escape
     from rich.table import Table
 
-    from ..interpreter import MODES, Interpreter, ModelError, PromptError
+    from ..interpreter import Interpreter, ModelError, PromptError
 
+    updater = check_updater(update, update_constant)
     environment = load_env(env)
-    if update not in MODES:
-        fail(f"--update {update!r}: expected {' or '.join(MODES)}")
+    constants = updater.constants(environment.update_constant, update_constant)
     interpreter = Interpreter(environment.types, model=model)
     try:
         interpreter.load()
@@ -54,20 +57,19 @@ def interpret(
                 yield f"line {k}", line, None
 
     theta = {t: float(environment.gamma0[t]) for t in environment.types}
+    state: dict = {}
     failed = 0
     for where, prompt, problem in prompts():
         if problem is None:
             try:
-                result = interpreter.interpret(
-                    prompt, theta, environment.update_constant, mode=update
-                )
+                result = interpreter.interpret(prompt, theta, constants, mode=updater, state=state)
             except PromptError as exc:
                 problem = str(exc)
         if problem is not None:
             failed += 1
             err_console.print(f"[bold red]error:[/] {where}: {problem}", soft_wrap=True, markup=True)
             continue
-        theta = dict(result.gamma_after)
+        theta, state = dict(result.gamma_after), dict(result.state)
         if as_json:
             sys.stdout.write(json.dumps(result.as_dict(), ensure_ascii=False) + "\n")
             sys.stdout.flush()

@@ -8,7 +8,8 @@ from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, console, err_console, fail, load_env, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, \
+    err_console, fail, load_env, trial_runner
 
 
 def replay(
@@ -18,6 +19,8 @@ def replay(
     out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures and report.md."),
     json_path: Optional[Path] = typer.Option(None, "--json", help="Also write every trial as JSON here."),
     model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    update: Optional[str] = typer.Option(None, "--update", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
 ) -> None:
     """Replay a prompt file: Trial 1 without a prompt, then one trial per prompt, in each environment.
 
@@ -35,6 +38,7 @@ def replay(
     from ..replay import PromptFileError, markdown_report, read_prompt_file, replay_environment, trial_record
     from ..session import Session
 
+    updater = check_updater(update, update_constant)
     try:
         lines = read_prompt_file(prompts)
     except PromptFileError as exc:
@@ -73,12 +77,13 @@ def replay(
     runs = []
     for e in environments:
         session = Session(e, out=out, model=model, interpreter=interpreter, theta=theta0,
-                          runner=trial_runner, draw=False)
+                          runner=trial_runner, draw=False, updater=updater.name, update_constant=update_constant)
         console.print(f"[bold]Environment {escape(e.name)}[/]  ({escape(e.source)})")
         for note in session.notes:
             console.print(f"  [yellow]note:[/] {escape(note)}", soft_wrap=True)
         total = len(lines) + 1
-        befores = replay_environment(session, lines, on_trial=lambda trial: _replay_line(trial, total))
+        befores = replay_environment(session, lines,
+                                     on_trial=lambda trial, s=session: _replay_line(trial, total, s))
         runs.append((session, e, befores))
 
     try:
@@ -109,8 +114,10 @@ def replay(
         console.print(f"record    {escape(str(json_path))}")
 
 
-def _replay_line(trial, total: int) -> None:
+def _replay_line(trial, total: int, session=None) -> None:
     from rich.markup import escape
+
+    from ..outcome import session_lines
 
     e = trial.episode
     gamma = "  ".join(f"{t}={g:.4g}" for t, g in trial.gamma.items())
@@ -123,5 +130,8 @@ def _replay_line(trial, total: int) -> None:
         f"min clearance {clear} · violations {e.barrier_violations}",
         soft_wrap=True,
     )
+    if session is not None:
+        for line in session_lines(session, trial.outcome):
+            console.print(f"    {escape(line)}", soft_wrap=True)
 
 
