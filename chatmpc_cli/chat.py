@@ -17,6 +17,7 @@ from rich.markup import escape
 from . import outcome
 from .environment import ConfigError
 from .session import Change, Session, SessionError
+from .terminal import shown
 from .theta import BOUNDS_TEXT
 
 HELP = f"""\
@@ -136,7 +137,7 @@ class Chat:
 
     def show_outcome(self, outcomes) -> None:
         for line in outcome.session_lines(self.session, outcomes):
-            self.say(f"  {escape(line)}", style=None if line.endswith("as asked.") else "yellow")
+            self.say(f"  {shown(line, None)}", style=None if line.endswith("as asked.") else "yellow")
 
     def show_theta(self) -> None:
         s = self.session

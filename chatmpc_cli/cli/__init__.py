@@ -1,4 +1,4 @@
-"""The command line: ``chatmpc run``, ``interpret``, ``chat`` and ``replay``.
+"""The command line: ``chatmpc run``, ``interpret``, ``chat``, ``replay`` and ``study``.
 
 Commands are thin: they parse options, call the library, and print with rich.
 Each lives in a module of its name; heavy imports (cvxpy, matplotlib, torch)
@@ -11,7 +11,7 @@ import sys
 
 import typer
 
-from . import chat, interpret, replay, run
+from . import chat, interpret, replay, run, study
 from .common import console, err_console
 
 app = typer.Typer(
@@ -39,6 +39,7 @@ app.command("run")(run.run)
 app.command("interpret")(interpret.interpret)
 app.command("chat")(chat.chat)
 app.command("replay")(replay.replay)
+app.command("study")(study.study)
 
 
 def main() -> None:

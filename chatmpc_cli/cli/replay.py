@@ -118,6 +118,7 @@ def _replay_line(trial, total: int, session=None) -> None:
     from rich.markup import escape
 
     from ..outcome import session_lines
+    from ..terminal import shown
 
     e = trial.episode
     gamma = "  ".join(f"{t}={g:.4g}" for t, g in trial.gamma.items())
@@ -132,6 +133,6 @@ def _replay_line(trial, total: int, session=None) -> None:
     )
     if session is not None:
         for line in session_lines(session, trial.outcome):
-            console.print(f"    {escape(line)}", soft_wrap=True)
+            console.print(f"    {shown(line, None)}", soft_wrap=True)
 
 

@@ -1,0 +1,317 @@
+"""Studies of the personalization loop: simulated users through the loop, per updater.
+
+A study has settings (:class:`StudySettings`): environments (named files and
+seeded random ones, :func:`random_environment`), a number of users, the
+updaters to compare, a budget of prompts and a seed.  User ``i`` lives in
+environment ``i mod E`` (users are spread over the environments, a few per
+environment; see docs/study.md for why not every user in every environment).
+For each updater the same user (the same hidden theta*, bands and way of
+talking) goes through the loop of ``Session``: Trial 1 at gamma0, then, while
+unsatisfied and within budget, one sentence, the interpreter (or the oracle,
+which gives the sentence's true marker), the updater, and the next trial.
+
+:func:`run_user` is one user, a pure function of the settings, the user's
+index and its environment: seeds come from ``SeedSequence(seed, spawn_key)``
+with the user's index, so the same seed gives the same study however many
+workers run it (``study_dask.py``).  :func:`summarize` turns user records
+into the summary rows; ``study_report.py`` writes the report and the plots.
+Nothing here prints.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from dataclasses import dataclass, field, replace
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from .environment import ControllerConfig, Environment, Obstacle
+from .users import Behaviour, SimulatedUser, draw_user, load_phrase_bank
+
+TYPE_POOL = ("vase", "toy", "cat", "glass table", "plant", "chair", "lamp", "dog bed", "bike", "aquarium")
+ENV_KEY, USER_KEY, TALK_KEY = 1, 2, 3
+
+
+@dataclass(frozen=True)
+class StudySettings:
+    environments: tuple[str, ...] = ("A",)      # names or files given with --env, in order
+    random: int = 0                             # seeded random environments after them
+    users: int = 10
+    updaters: tuple[str, ...] = ("paper", "adaptive")
+    budget: int = 8                             # prompts a user types at most
+    seed: int = 0
+    oracle: bool = False                        # the sentence's true marker instead of the interpreter
+    update_constant: float | None = None        # one d for every type instead of the environment's
+    model: str | None = None
+    behaviour: Behaviour = field(default_factory=Behaviour)
+
+    def to_dict(self) -> dict:
+        out = {k: getattr(self, k) for k in ("random", "users", "budget", "seed", "oracle", "update_constant",
+                                              "model")}
+        return {"environments": list(self.environments), "updaters": list(self.updaters), **out,
+                "behaviour": self.behaviour.to_dict()}
+
+
+def seeds(seed: int, *key: int) -> np.random.Generator:
+    """The generator for one part of a study: ``SeedSequence(seed, spawn_key=key)``."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=tuple(int(k) for k in key)))
+
+
+def updater_key(name: str) -> int:
+    """A stable number for an updater, so that its draws do not depend on which others run."""
+    return zlib.crc32(name.encode())
+
+
+# ----------------------------------------------------------------------------- environments
+
+def random_environment(k: int, seed: int, attempts: int = 200) -> Environment:
+    """Random environment ``k`` of a study: 1 to 5 obstacles of 1 to 3 types near the
+    segment from start to goal (0, 0), start 5 to 9 m away; start and goal at least 0.5 m
+    outside every margin, obstacles apart.  Whether the robot gets through is checked
+    by :func:`feasible`."""
+    rng = seeds(seed, ENV_KEY, k)
+    for _ in range(attempts):
+        n_types = int(rng.integers(1, 4))
+        types = [TYPE_POOL[i] for i in rng.permutation(len(TYPE_POOL))[:n_types]]
+        n = int(rng.integers(n_types, 6))
+        angle, dist = rng.uniform(0, 2 * math.pi), rng.uniform(5.0, 9.0)
+        start = np.array([dist * math.cos(angle), dist * math.sin(angle)])
+        normal = np.array([-math.sin(angle), math.cos(angle)])
+        obstacles = []
+        for j in range(n):
+            t = types[j] if j < n_types else types[int(rng.integers(n_types))]
+            f, side, margin = rng.uniform(0.2, 0.8), rng.normal(0.0, 0.9), rng.uniform(0.3, 0.8)
+            p = (1 - f) * start + side * normal
+            obstacles.append(Obstacle(t, (round(float(p[0]), 3), round(float(p[1]), 3)), round(float(margin), 3)))
+        if _apart(obstacles, start):
+            name = f"random-{k:03d}"
+            types_in_order = tuple(dict.fromkeys(o.type for o in obstacles))
+            return Environment(
+                name=name, start=(round(float(start[0]), 3), round(float(start[1]), 3), 0.0, 0.0), goal=(0.0, 0.0),
+                obstacles=tuple(obstacles), controller=ControllerConfig(),
+                gamma0={t: 0.4 for t in types_in_order}, update_constant={t: 2.0 for t in types_in_order},
+                source=f"<random environment {k} of seed {seed}>",
+            )
+    raise RuntimeError(f"no random environment {k} found in {attempts} attempts")
+
+
+def _apart(obstacles: Sequence[Obstacle], start: np.ndarray) -> bool:
+    for o in obstacles:
+        for point in (start, np.zeros(2)):
+            if float(o.clearance(point)) < 0.5:
+                return False
+    for a in range(len(obstacles)):
+        for b in range(a):
+            gap = np.linalg.norm(np.subtract(obstacles[a].position, obstacles[b].position))
+            if gap < obstacles[a].margin + obstacles[b].margin + 0.1:
+                return False
+    return True
+
+
+def feasible(env: Environment, episodes: "Episodes") -> bool:
+    """Does the robot reach the goal without softening the barrier at gamma0?"""
+    episode = episodes.run(env, env.gamma0)
+    return bool(episode.reached_goal) and episode.barrier_violations == 0
+
+
+def study_environments(named: Sequence[Environment], count: int, seed: int, episodes: "Episodes",
+                       progress=None) -> list[Environment]:
+    """The named environments, then ``count`` random ones that pass :func:`feasible`
+    (candidates k = 0, 1, 2, ... in order, so the set depends only on seed and count)."""
+    out = list(named)
+    k = 0
+    while len(out) < len(named) + count:
+        env = random_environment(k, seed)
+        if feasible(env, episodes):
+            out.append(replace(env, name=f"random-{len(out) - len(named):03d}"))
+            if progress is not None:
+                progress(len(out) - len(named), count)
+        k += 1
+    return out
+
+
+def environment_yaml(env: Environment) -> str:
+    """An environment file for ``env`` (so a random one can be run with ``chatmpc run --env``)."""
+    lines = [f"name: {env.name}", f"start: [{', '.join(f'{v:g}' for v in env.start)}]",
+             f"goal: [{env.goal[0]:g}, {env.goal[1]:g}]", "obstacles:"]
+    for o in env.obstacles:
+        lines.append(f"  - {{type: {o.type}, position: [{o.position[0]:g}, {o.position[1]:g}], margin: {o.margin:g}}}")
+    gamma0 = ", ".join(f"{t}: {g:g}" for t, g in env.gamma0.items())
+    lines += ["personalization:", f"  gamma0: {{{gamma0}}}", ""]
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------- one user
+
+class Episodes:
+    """Episodes by (environment, gamma), run on the parts' controllers with fresh solvers
+    (so each is bitwise the same whatever ran before), remembered within one user."""
+
+    def __init__(self, parts):
+        self.parts = parts
+        self.memo: dict = {}
+        self.run_count = 0
+
+    def run(self, env: Environment, gamma: Mapping[str, float]):
+        from .episode import run_episode
+
+        key = (env.source, env.name, tuple(sorted((t, float(g)) for t, g in gamma.items())))
+        if key not in self.memo:
+            controller = self.parts.controller(env)
+            controller.reset(solvers=True)
+            self.memo[key] = run_episode(env, gamma, controller=controller)
+            self.run_count += 1
+        return self.memo[key]
+
+    def probe(self, env: Environment):
+        def run(gamma):
+            e = self.run(env, gamma)
+            return e.min_clearance_by_type(), bool(e.reached_goal), e.barrier_violations
+        return run
+
+
+class Oracle:
+    """A stand-in for the interpreter that reads each sentence as its true marker."""
+
+    def __init__(self, types: Sequence[str] = ()):
+        self.types = tuple(types)
+        self.expected: dict[str, int] = {}
+
+    def load(self):
+        return self
+
+    def with_types(self, types):
+        return self
+
+    def extract(self, prompt: str):
+        from .interpreter import Intent
+
+        marker = {t: int(self.expected.get(t, 0)) for t in self.expected}
+        return Intent(prompt, marker, "oracle: the sentence's true marker")
+
+
+class OracleParts:
+    """The worker's parts with the oracle in place of the interpreter."""
+
+    def __init__(self, parts, oracle: Oracle):
+        self.parts, self.oracle = parts, oracle
+
+    def controller(self, env):
+        return self.parts.controller(env)
+
+    def interpreter(self, types):
+        return self.oracle
+
+
+def run_user(settings: StudySettings, index: int, env: Environment, parts) -> dict:
+    """One simulated user through the loop with each updater: a JSON-ready record."""
+    episodes = Episodes(parts)
+    user = draw_user(index, env.name, env.types, env.gamma0, episodes.probe(env), seeds(settings.seed, USER_KEY, index),
+                     settings.behaviour)
+    record = user.to_dict()
+    record["results"] = {}
+    for name in settings.updaters:
+        rng = seeds(settings.seed, TALK_KEY, index, updater_key(name))
+        record["results"][name] = run_loop(user, env, name, settings, parts, episodes, rng)
+    record["episodes"] = episodes.run_count
+    return record
+
+
+def run_loop(user: SimulatedUser, env: Environment, updater: str, settings: StudySettings, parts, episodes: Episodes,
+             rng: np.random.Generator, theta: Mapping[str, float] | None = None, bank=None) -> dict:
+    """The loop for one user and one updater: Trial 1, then sentence, update, trial, until
+    satisfied or out of budget."""
+    from .session import Session
+
+    bank = bank or _bank()
+    oracle = Oracle(env.types) if settings.oracle else None
+    session = Session(env, parts=OracleParts(parts, oracle) if oracle else parts, theta=theta,
+                      runner=lambda e, gamma, controller, label: episodes.run(e, gamma), draw=False,
+                      updater=updater, update_constant=settings.update_constant)
+    trials = [_trial_record(session.run_trial(), user, None, None)]
+    errors = reversals = 0
+    while not trials[-1]["satisfied"] and len(trials) <= settings.budget:
+        last = session.current_trials[-1].episode
+        said = user.says(last.min_clearance_by_type(), rng, bank, bool(last.reached_goal))
+        if oracle is not None:
+            oracle.expected = dict(said.marker)
+        change = session.prompt(said.text)
+        read = {t: int(change.marker.get(t, 0)) for t in env.types}
+        wrong = read != said.marker
+        errors += wrong
+        reversals += any(read[t] * said.marker[t] < 0 for t in env.types)
+        trials.append(_trial_record(session.run_trial(), user, said, read))
+    satisfied = trials[-1]["satisfied"]
+    return {
+        "satisfied": satisfied,
+        "prompts": len(trials) - 1,
+        "interpreter_errors": errors,
+        "reversals": reversals,
+        "barrier_violations": sum(t["violations"] for t in trials),
+        "trials": trials,
+    }
+
+
+def _trial_record(trial, user: SimulatedUser, said, read) -> dict:
+    e = trial.episode
+    clearance = e.min_clearance_by_type()
+    from .outcome import labels
+
+    return {
+        "prompt": said.text if said else None,
+        "kind": said.kind if said else None,
+        "meant": said.marker if said else None,
+        "read": read,
+        "gamma": {t: float(g) for t, g in trial.gamma.items()},
+        "clearance": {t: round(c, 6) for t, c in clearance.items()},
+        "reached_goal": bool(e.reached_goal),
+        "violations": e.barrier_violations,
+        "outcome": labels(trial.outcome),
+        "satisfied": user.satisfied(clearance, bool(e.reached_goal)),
+    }
+
+
+_BANK = None
+
+
+def _bank():
+    global _BANK
+    if _BANK is None:
+        _BANK = load_phrase_bank()
+    return _BANK
+
+
+# ----------------------------------------------------------------------------- summary
+
+def summarize(users: Sequence[dict], updaters: Sequence[str], environments: Sequence[str]) -> list[dict]:
+    """One row per updater and environment ("all" first): users, satisfied, median prompts
+    (of the satisfied users), barrier violations and interpreter errors."""
+    rows = []
+    for name in updaters:
+        for where in ["all", *environments]:
+            mine = [u["results"][name] for u in users if where == "all" or u["environment"] == where]
+            if not mine and where != "all":
+                continue
+            done = [r["prompts"] for r in mine if r["satisfied"]]
+            rows.append({
+                "update": name,
+                "environment": where,
+                "users": len(mine),
+                "satisfied": len(done),
+                "satisfied_fraction": round(len(done) / len(mine), 6) if mine else 0.0,
+                "median_prompts": float(np.median(done)) if done else None,
+                "prompts": sum(r["prompts"] for r in mine),
+                "barrier_violations": sum(r["barrier_violations"] for r in mine),
+                "interpreter_errors": sum(r["interpreter_errors"] for r in mine),
+                "reversals": sum(r["reversals"] for r in mine),
+            })
+    return rows
+
+
+def satisfied_curve(users: Sequence[dict], updater: str, budget: int) -> list[float]:
+    """Fraction of users satisfied within k prompts, k = 0 .. budget."""
+    n = len(users) or 1
+    prompts = [u["results"][updater]["prompts"] for u in users if u["results"][updater]["satisfied"]]
+    return [sum(p <= k for p in prompts) / n for k in range(budget + 1)]
