@@ -214,8 +214,7 @@ def _on_dask(settings, environments, order, on_done, on_failed, workers, schedul
     futures = []
     try:
         if workers:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address=None, silence_logs=logging.ERROR)
+            cluster = _local_cluster(LocalCluster, workers, logging.ERROR)
             client = Client(cluster)
         else:
             try:
@@ -249,3 +248,18 @@ def _on_dask(settings, environments, order, on_done, on_failed, workers, schedul
             client.close()
         if cluster is not None:
             cluster.close()
+
+
+def _local_cluster(LocalCluster, workers: int, log_level: int):
+    """A LocalCluster whose worker processes ignore SIGINT: Ctrl-C at the terminal reaches the
+    whole process group, and only this process should act on it (by shutting the cluster down)."""
+    import signal
+
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                            dashboard_address=None, silence_logs=log_level)
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)

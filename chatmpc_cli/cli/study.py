@@ -86,12 +86,16 @@ def _run(settings, named, out: Path, json_path, workers, scheduler, resume) -> N
     todo = [i for i in range(settings.users) if i not in done]
     if resume:
         console.print(f"resuming {out}: {len(done)} of {settings.users} users already done")
+    if todo and not workers and not scheduler and not settings.oracle:
+        _load_model(settings.model)
     started = time.perf_counter()
-    ran, failed = _execute(settings, environments, todo, store, len(done), workers, scheduler)
+    ran, failed, first = _execute(settings, environments, todo, store, len(done), workers, scheduler)
     seconds = time.perf_counter() - started
     episodes = sum(r["episodes"] for r in ran)
     store.log_run({"workers": workers, "scheduler": scheduler, "users": len(ran), "failed": len(failed),
-                   "episodes": episodes, "seconds": round(seconds, 3)})
+                   "episodes": episodes, "seconds": round(seconds, 3),
+                   "first_user_seconds": None if first is None else round(first - started, 3),
+                   "first_user_episodes": ran[0]["episodes"] if ran else 0})
     if ran:
         console.print(f"{len(ran)} users, {episodes} episodes in {seconds:.1f} s "
                       f"({episodes / max(seconds, 1e-9):.1f} episodes/s)")
@@ -103,6 +107,17 @@ def _run(settings, named, out: Path, json_path, workers, scheduler, resume) -> N
     _finish(settings, environments, store, out, json_path)
 
 
+def _load_model(model) -> None:
+    from ..interpreter import ModelError
+    from ..study_dask import shared_interpreter
+
+    try:
+        with err_console.status("loading the sentence model ..."):
+            shared_interpreter(model, False)
+    except ModelError as exc:
+        fail(str(exc))
+
+
 def _environments(settings, named, out: Path):
     from rich.progress import Progress
 
@@ -110,7 +125,7 @@ def _environments(settings, named, out: Path):
     from ..parts import Parts
     from ..study import Episodes, environment_yaml, study_environments
 
-    with Progress(console=err_console, transient=True) as progress:
+    with Progress(console=err_console, transient=True, disable=not err_console.is_terminal) as progress:
         task = progress.add_task("random environments", total=settings.random)
         environments = study_environments(named, settings.random, settings.seed, Episodes(Parts()),
                                           lambda k, n: progress.update(task, completed=k))
@@ -128,15 +143,16 @@ def _execute(settings, environments, todo, store, already, workers, scheduler):
 
     from ..study_dask import StudyError, execute
 
-    ran, failed = [], []
+    ran, failed, first = [], [], []
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("users"),
                TimeElapsedColumn(), TextColumn("left"), TimeRemainingColumn())
-    with Progress(*columns, console=err_console, transient=True) as progress:
+    with Progress(*columns, console=err_console, transient=True, disable=not err_console.is_terminal) as progress:
         task = progress.add_task("study", total=settings.users, completed=already)
 
         def done(record):
             store.append(record)
             ran.append(record)
+            first.append(time.perf_counter())
             progress.advance(task)
 
         try:
@@ -151,7 +167,7 @@ def _execute(settings, environments, todo, store, already, workers, scheduler):
         except StudyError as exc:
             progress.stop()
             fail(str(exc))
-    return ran, failed
+    return ran, failed, first[0] if first else None
 
 
 def _finish(settings, environments, store, out: Path, json_path) -> None:
