@@ -9,7 +9,7 @@ study's workers keep one per process.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 if TYPE_CHECKING:
     from .environment import Environment
@@ -37,17 +37,21 @@ class Parts:
             self._controllers[env.source] = Controller(env)
         return self._controllers[env.source]
 
-    def interpreter(self, types: Sequence[str]):
-        """The interpreter for these obstacle types, sharing the model and classifier."""
-        types = tuple(types)
-        if types not in self._interpreters:
+    def interpreter(self, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None):
+        """The interpreter for these obstacle types (and the user's other words for them,
+        ``aliases``), sharing the model and classifier."""
+        types, aliases = tuple(types), dict(aliases or {})
+        key = (types, tuple(sorted((t, tuple(a)) for t, a in aliases.items())))
+        if key not in self._interpreters:
             base = self._base_interpreter
             if base is None:
                 from .interpreter import Interpreter
 
-                base = self._base_interpreter = Interpreter(types, model=self.model)
-            self._interpreters[types] = base if tuple(base.types) == types else base.with_types(types)
-        return self._interpreters[types]
+                base = self._base_interpreter = Interpreter(types, model=self.model, aliases=aliases)
+            same = tuple(base.types) == types and dict(getattr(base, "aliases", {})) == aliases
+            other = base.with_types(types, aliases) if aliases else base.with_types(types)
+            self._interpreters[key] = base if same else other
+        return self._interpreters[key]
 
     def forget(self, env: "Environment") -> None:
         """Drop the controller of ``env`` (a study's worker moving on to other environments)."""

@@ -148,7 +148,8 @@ class Session:
         return self.parts.controller(env or self.env)
 
     def interpreter(self, types: Sequence[str] | None = None):
-        return self.parts.interpreter(tuple(types or self.env.types))
+        types = tuple(types or self.env.types)
+        return self.parts.interpreter(types, self.env.aliases if types == tuple(self.env.types) else {})
 
     def load_model(self) -> None:
         """Load the sentence model now (raises the interpreter's ModelError)."""
@@ -170,15 +171,26 @@ class Session:
         self.save()
         return Change(entry, tuple(notes))
 
-    def prompt(self, prompt: str) -> Change:
-        """f_int then f_up: read one sentence and update theta (raises the interpreter's PromptError)."""
+    def prompt(self, prompt: str, confirm: Callable[[str], bool] | None = None) -> Change:
+        """f_int then f_up: read one sentence and update theta and the updater's state
+        (raises the interpreter's PromptError).
+
+        An unsure reading (its ``question`` set, e.g. "Keep further from the
+        aquarium?") is applied only when ``confirm(question)`` answers yes; on no,
+        or with no ``confirm``, theta stays and the note says why."""
         intent = self.interpreter().extract(prompt)
-        after, state, notes = self.updater.update(self.gamma, intent.marker, self.update_constants, self.update_state)
+        marker, ask, unapplied = dict(intent.marker), getattr(intent, "question", None), None
+        if ask is not None and (confirm is None or not confirm(ask)):
+            unapplied = f"unsure, and not confirmed ({ask})" if confirm is None else f"answered no to: {ask}"
+            marker = {t: 0 for t in marker}
+        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state)
+        note = "; ".join([intent.note, *notes])
+        if ask is not None:
+            note += f"; not applied: {unapplied}" if unapplied else f"; confirmed: {ask}"
         before, state_before = dict(self.theta), self.update_state
         self.theta.update(after)
         self.update_state = state
-        note = "; ".join([intent.note, *notes]) if notes else intent.note
-        return self._record("prompt", before, prompt=intent.prompt, marker=dict(intent.marker), note=note,
+        return self._record("prompt", before, prompt=intent.prompt, marker=marker, note=note,
                             state_before=state_before)
 
     def set_gamma(self, name: str, value: float) -> Change:

@@ -201,7 +201,7 @@ class OracleParts:
     def controller(self, env):
         return self.parts.controller(env)
 
-    def interpreter(self, types):
+    def interpreter(self, types, aliases=None):
         return self.oracle
 
 
@@ -231,30 +231,43 @@ def run_loop(user: SimulatedUser, env: Environment, updater: str, settings: Stud
                       runner=lambda e, gamma, controller, label: episodes.run(e, gamma), draw=False,
                       updater=updater, update_constant=settings.update_constant)
     trials = [_trial_record(session.run_trial(), user, None, None)]
-    errors = reversals = 0
+    errors = reversals = questions = 0
     while not trials[-1]["satisfied"] and len(trials) <= settings.budget:
         last = session.current_trials[-1].episode
         said = user.says(last.min_clearance_by_type(), rng, bank, bool(last.reached_goal))
         if oracle is not None:
             oracle.expected = dict(said.marker)
-        change = session.prompt(said.text)
+        asked: list[str] = []
+        change = session.prompt(said.text, confirm=_truthful(session, said, asked))
         read = {t: int(change.marker.get(t, 0)) for t in env.types}
-        wrong = read != said.marker
-        errors += wrong
+        errors += read != said.marker
         reversals += any(read[t] * said.marker[t] < 0 for t in env.types)
-        trials.append(_trial_record(session.run_trial(), user, said, read))
+        questions += bool(asked)
+        trials.append(_trial_record(session.run_trial(), user, said, read, asked[0] if asked else None))
     satisfied = trials[-1]["satisfied"]
     return {
         "satisfied": satisfied,
         "prompts": len(trials) - 1,
         "interpreter_errors": errors,
         "reversals": reversals,
+        "questions": questions,
         "barrier_violations": sum(t["violations"] for t in trials),
         "trials": trials,
     }
 
 
-def _trial_record(trial, user: SimulatedUser, said, read) -> dict:
+def _truthful(session, said, asked: list):
+    """The user's answer when the interpreter asks about its reading: yes exactly when the
+    reading it proposes is what the sentence meant."""
+    def confirm(question: str) -> bool:
+        proposed = session.interpreter().extract(said.text).marker
+        yes = {t: int(proposed.get(t, 0)) for t in said.marker} == said.marker
+        asked.append(f"{question} {'yes' if yes else 'no'}")
+        return yes
+    return confirm
+
+
+def _trial_record(trial, user: SimulatedUser, said, read, asked: str | None = None) -> dict:
     e = trial.episode
     clearance = e.min_clearance_by_type()
     from .outcome import labels
@@ -264,6 +277,7 @@ def _trial_record(trial, user: SimulatedUser, said, read) -> dict:
         "kind": said.kind if said else None,
         "meant": said.marker if said else None,
         "read": read,
+        "asked": asked,
         "gamma": {t: float(g) for t, g in trial.gamma.items()},
         "clearance": {t: round(c, 6) for t, c in clearance.items()},
         "reached_goal": bool(e.reached_goal),
@@ -306,6 +320,7 @@ def summarize(users: Sequence[dict], updaters: Sequence[str], environments: Sequ
                 "barrier_violations": sum(r["barrier_violations"] for r in mine),
                 "interpreter_errors": sum(r["interpreter_errors"] for r in mine),
                 "reversals": sum(r["reversals"] for r in mine),
+                "questions": sum(r.get("questions", 0) for r in mine),
             })
     return rows
 
