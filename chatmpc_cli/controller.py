@@ -94,7 +94,11 @@ class Controller:
         max_iterations: int = 20,
         gap_tolerance: float | None = None,
         backend: str = "direct",
+        models: dict | None = None,
     ):
+        """``models``: compiled subproblems by capacity to share with other controllers of the
+        same horizon, dt, weights, u_max and backend (a model holds no obstacle data: rows
+        enter as parameter values), so that many environments compile them once."""
         if backend not in ("direct", "cvxpy"):
             raise ValueError(f"unknown backend {backend!r}")
         self.env = env
@@ -126,7 +130,7 @@ class Controller:
         # resort.  Rows with i = 0 involve no input (p(k+1) = p(k) + dt v(k)),
         # so they are checked, not modelled.
         self.M = (N - 1) * J                                             # cone rows i = 1..N-1
-        self._models: dict[int, _Subproblem] = {}
+        self._models: dict[int, _Subproblem] = models if models is not None else {}
         self._soft: _Subproblem | None = None                           # compiled when first needed
         self._model(0)
         self._previous_U: np.ndarray | None = None

@@ -9,6 +9,7 @@ study's workers keep one per process.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from typing import TYPE_CHECKING, Mapping, Sequence
 
 if TYPE_CHECKING:
@@ -23,18 +24,27 @@ class Parts:
     in studies); without one the real Interpreter is built with ``model``.
     """
 
-    def __init__(self, model: str | None = None, interpreter=None):
+    def __init__(self, model: str | None = None, interpreter=None, max_controllers: int | None = None):
         self.model = model
         self._base_interpreter = interpreter
-        self._controllers: dict[str, object] = {}
+        self.max_controllers = max_controllers              # keep only the most recently used
+        self._controllers: OrderedDict[str, object] = OrderedDict()
+        self._models: dict[tuple, dict] = {}                # compiled subproblems, by controller settings
         self._interpreters: dict[tuple[str, ...], object] = {}
 
     def controller(self, env: "Environment"):
-        """The controller for ``env`` (one per environment file)."""
+        """The controller for ``env`` (one per environment file).  Controllers with the same
+        horizon, dt, weights and input bound share their compiled subproblems, which hold
+        no obstacle data, so a new environment costs no compilation."""
         if env.source not in self._controllers:
             from .controller import Controller
 
-            self._controllers[env.source] = Controller(env)
+            c = env.controller
+            key = (c.horizon, c.dt, tuple(c.Q), tuple(c.R), tuple(c.P), c.u_max)
+            self._controllers[env.source] = Controller(env, models=self._models.setdefault(key, {}))
+        self._controllers.move_to_end(env.source)
+        while self.max_controllers is not None and len(self._controllers) > self.max_controllers:
+            self._controllers.popitem(last=False)
         return self._controllers[env.source]
 
     def interpreter(self, types: Sequence[str], aliases: Mapping[str, Sequence[str]] | None = None):
@@ -52,7 +62,3 @@ class Parts:
             other = base.with_types(types, aliases) if aliases else base.with_types(types)
             self._interpreters[key] = base if same else other
         return self._interpreters[key]
-
-    def forget(self, env: "Environment") -> None:
-        """Drop the controller of ``env`` (a study's worker moving on to other environments)."""
-        self._controllers.pop(env.source, None)

@@ -18,7 +18,6 @@ from __future__ import annotations
 import json
 import os
 import threading
-from collections import OrderedDict
 from pathlib import Path
 from typing import Callable, Sequence
 
@@ -110,21 +109,6 @@ _THREAD = threading.local()        # one Parts (controllers) per thread
 MAX_CONTROLLERS = 12
 
 
-class _StudyParts(Parts):
-    """Parts that keep only the most recently used controllers (a worker sees many environments)."""
-
-    def __init__(self, interpreter):
-        super().__init__(interpreter=interpreter)
-        self._controllers = OrderedDict()
-
-    def controller(self, env: Environment):
-        controller = super().controller(env)
-        self._controllers.move_to_end(env.source)
-        while len(self._controllers) > MAX_CONTROLLERS:
-            self._controllers.popitem(last=False)
-        return controller
-
-
 def shared_interpreter(model: str | None, oracle: bool):
     """The process's interpreter (its model loaded once), or None for the oracle."""
     if oracle:
@@ -141,7 +125,8 @@ def worker_parts(settings: StudySettings) -> Parts:
     key = (settings.model, settings.oracle)
     parts = getattr(_THREAD, "parts", {})
     if key not in parts:
-        parts[key] = _StudyParts(shared_interpreter(settings.model, settings.oracle))
+        parts[key] = Parts(interpreter=shared_interpreter(settings.model, settings.oracle),
+                           max_controllers=MAX_CONTROLLERS)
         _THREAD.parts = parts
     return parts[key]
 
