@@ -316,6 +316,7 @@ def summarize(users: Sequence[dict], updaters: Sequence[str], environments: Sequ
                 "satisfied": len(done),
                 "satisfied_fraction": round(len(done) / len(mine), 6) if mine else 0.0,
                 "median_prompts": float(np.median(done)) if done else None,
+                "satisfied_at_start": sum(p == 0 for p in done),
                 "prompts": sum(r["prompts"] for r in mine),
                 "barrier_violations": sum(r["barrier_violations"] for r in mine),
                 "interpreter_errors": sum(r["interpreter_errors"] for r in mine),
