@@ -197,6 +197,7 @@ def plot_curve(users, settings, path: Path) -> Path | None:
     ax.set_ylim(0, 100)
     ax.grid(alpha=0.3)
     ax.axhline(95, color="0.5", ls=":", lw=1)
+    ax.text(0.05, 96, "95 %", color="0.4", fontsize=8, va="bottom")
     ax.set_title(f"{len(users)} simulated users, {_where(settings)}; read by {_reader(settings)}", fontsize=10)
     ax.legend(loc="lower right")
     return _save(plt, fig, path)
@@ -233,7 +234,8 @@ def pick_paths(users, settings, count: int = 4) -> list[dict]:
         ra, rb = u["results"][a], u["results"][b]
         differ = ra["satisfied"] != rb["satisfied"]
         named = u["environment"] in settings.environments
-        one_type = len(_asked_types(ra) | _asked_types(rb)) == 1
+        banded = sum(band is not None for band in u["bands"].values())
+        one_type = banded == 1 and len(_asked_types(ra) | _asked_types(rb)) == 1
         return (not differ, not one_type, not named, -min(ra["prompts"], rb["prompts"]), u["index"])
 
     chosen = sorted((u for u in users if max(u["results"][n]["prompts"] for n in (a, b)) >= 2), key=score)
@@ -269,7 +271,7 @@ def plot_paths(users, settings, environments, path: Path) -> Path | None:
         t = counts.most_common(1)[0][0] if counts else env.types[0]
         held = dict(u["results"][last]["trials"][-1]["gamma"])
         stair = [episodes.run(env, {**held, t: float(g)}).min_clearance_by_type()[t] for g in grid]
-        ax.plot(grid, stair, color="0.6", drawstyle="default", lw=1.5, label="clearance at γ (others held)")
+        ax.plot(grid, stair, color="0.6", marker=".", ms=3, lw=1.2, label="clearance at γ, others held")
         band = u["bands"].get(t)
         if band:
             ax.axhspan(band[0], band[1], color="#2ca02c", alpha=0.15, label="the user's band")
@@ -277,15 +279,25 @@ def plot_paths(users, settings, environments, path: Path) -> Path | None:
             trials = u["results"][n]["trials"]
             xs = [tr["gamma"][t] for tr in trials]
             ys = [tr["clearance"][t] for tr in trials]
-            ax.plot(xs, ys, "-o", color=_colour(n, j), ms=5, lw=1.2, alpha=0.85,
-                    label=f"{n} ({'satisfied' if u['results'][n]['satisfied'] else 'not satisfied'})")
+            first = j == 0
+            ax.plot(xs, ys, "-o", color=_colour(n, j), ms=9 if first else 4.5, lw=1.4 if first else 1.1,
+                    mfc="white" if first else _colour(n, j), alpha=0.9, zorder=3 + j,
+                    label=f"{n}: {'satisfied' if u['results'][n]['satisfied'] else 'not satisfied'} "
+                          f"after {len(trials) - 1} prompts")
+            seen: dict = {}
             for i, (x, y) in enumerate(zip(xs, ys)):
-                ax.annotate(str(i + 1), (x, y), textcoords="offset points", xytext=(4, 4 + 8 * j), fontsize=7,
+                spot = (round(math.log(x), 2), round(y, 2))
+                seen.setdefault(spot, []).append(str(i + 1))
+            for (lx, y), names in seen.items():
+                ax.annotate(",".join(names), (math.exp(lx), y), textcoords="offset points", fontsize=7,
+                            xytext=(-8, -12) if first else (6, 5), ha="right" if first else "left",
                             color=_colour(n, j))
         ax.set_xscale("log")
         ax.set_xlabel(f"γ of {t}")
         ax.set_ylabel(f"min clearance {t} [m]")
-        ax.set_title(f"user {u['index']} in {env.name}", fontsize=10)
+        others = sum(b is not None for k, b in u["bands"].items() if k != t)
+        also = f"; {others} other type{'s' if others > 1 else ''} banded" if others else ""
+        ax.set_title(f"user {u['index']} in {env.name}: trials in order{also}", fontsize=10)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7, loc="best")
     fig.tight_layout()

@@ -92,9 +92,8 @@ def test_a_scheduler_and_worker_and_two_local_workers_give_the_in_process_json(t
 
 
 def _study_process(out: Path, *extra: str) -> subprocess.Popen:
-    args = ("study", "--env", "A", "--env", "B", "--users", "20", "--budget", "3", "--oracle", "--seed", "5",
-            "--out", str(out), *extra)
-    return subprocess.Popen([sys.executable, "-m", "chatmpc_cli", *args], cwd=out.parent, env=ENV,
+    return subprocess.Popen([sys.executable, "-m", "chatmpc_cli", *ORACLE, "--out", str(out), *extra],
+                            cwd=out.parent, env=ENV,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
 
 
@@ -102,7 +101,19 @@ def _lines(path: Path) -> int:
     return path.read_bytes().count(b"\n") if path.exists() else 0
 
 
-def test_a_killed_study_resumes_and_gives_the_same_record(tmp_path):
+ORACLE = ("study", "--env", "A", "--env", "B", "--users", "20", "--budget", "3", "--oracle", "--seed", "5")
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The record of the oracle study run whole, in process."""
+    folder = tmp_path_factory.mktemp("whole")
+    result = chatmpc(*ORACLE, "--out", folder / "s", "--json", folder / "whole.json", cwd=folder, timeout=600)
+    assert result.returncode == 0, result.stderr
+    return (folder / "whole.json").read_bytes()
+
+
+def test_a_killed_study_resumes_and_gives_the_same_record(tmp_path, reference):
     out = tmp_path / "killed"
     process = _study_process(out)
     try:
@@ -116,14 +127,11 @@ def test_a_killed_study_resumes_and_gives_the_same_record(tmp_path):
     assert 3 <= kept < 20
     with open(out / "users.jsonl", "ab") as f:                  # a line cut short by the kill
         f.write(b'{"index": 19, "environment": "B", "theta_')
-    resumed = chatmpc("study", "--env", "A", "--env", "B", "--users", "20", "--budget", "3", "--oracle", "--seed", "5",
-                      "--out", out, "--resume", "--json", tmp_path / "resumed.json", cwd=tmp_path, timeout=600)
+    resumed = chatmpc(*ORACLE, "--out", out, "--resume", "--json", tmp_path / "resumed.json", cwd=tmp_path,
+                      timeout=600)
     assert resumed.returncode == 0, resumed.stderr
     assert f"resuming {out}: {kept} of 20 users already done" in resumed.stdout.replace("\n", " ")
-    whole = chatmpc("study", "--env", "A", "--env", "B", "--users", "20", "--budget", "3", "--oracle", "--seed", "5",
-                    "--out", tmp_path / "whole", "--json", tmp_path / "whole.json", cwd=tmp_path, timeout=600)
-    assert whole.returncode == 0, whole.stderr
-    assert (tmp_path / "resumed.json").read_bytes() == (tmp_path / "whole.json").read_bytes()
+    assert (tmp_path / "resumed.json").read_bytes() == reference
 
 
 def test_ctrl_c_keeps_the_finished_users_and_shuts_the_cluster_down(tmp_path):
@@ -149,3 +157,26 @@ def test_ctrl_c_keeps_the_finished_users_and_shuts_the_cluster_down(tmp_path):
         return False
 
     _wait(group_gone, 30, "the cluster's processes to end")
+
+
+def test_a_worker_killed_mid_study_loses_nothing(tmp_path, reference):
+    """SIGKILL one of two local workers while users are running: its nanny starts a new
+    worker, the lost task runs again, and the record is the in-process one."""
+    import psutil
+
+    out = tmp_path / "dead"
+    process = _study_process(out, "--workers", "2")
+    try:
+        _wait(lambda: _lines(out / "users.jsonl") >= 2 or process.poll() is not None, 180, "two users")
+        assert process.poll() is None, "the study finished before a worker could be killed"
+        workers = [p for p in psutil.Process(process.pid).children(recursive=True)
+                   if "spawn_main" in " ".join(p.cmdline())]
+        assert len(workers) == 2
+        workers[0].kill()
+        _, stderr = process.communicate(timeout=300)
+    finally:
+        _stop(process)
+    assert process.returncode == 0, stderr
+    again = chatmpc(*ORACLE, "--out", out, "--resume", "--json", tmp_path / "dead.json", cwd=tmp_path, timeout=600)
+    assert again.returncode == 0 and "20 of 20 users already done" in again.stdout.replace("\n", " ")
+    assert (tmp_path / "dead.json").read_bytes() == reference
