@@ -198,22 +198,33 @@ def draw_toy(path: Path) -> None:
     stair = [episodes.run(env, {"vase": 0.2, "toy": float(g)}).min_clearance_by_type()["toy"] for g in grid]
     user = SimulatedUser(0, "A", {"vase": 0.2, "toy": 0.28}, {"vase": None, "toy": (0.65, 0.75)},
                          behaviour=Behaviour(pair_rate=0, typo_rate=0, off_topic_rate=0, wrong_rate=0))
-    fig, ax = plt.subplots(figsize=(7.5, 4.2), dpi=120)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2), dpi=120, gridspec_kw={"width_ratios": [1.2, 1]})
     ax.plot(grid, stair, color="0.55", lw=1.8, label="toy clearance at γ_toy (γ_vase = 0.2)")
-    ax.axhspan(0.65, 0.75, color="#2ca02c", alpha=0.15, label="the user's band, 0.65–0.75 m")
+    for a in (ax, bx):
+        a.axhspan(0.65, 0.75, color="#2ca02c", alpha=0.15, label="the user's band, 0.65–0.75 m")
     for k, (name, colour) in enumerate((("paper", "#d62728"), ("adaptive", "#1f77b4"))):
         result = run_loop(user, env, name, StudySettings(budget=6, oracle=True), parts, episodes,
                           np.random.default_rng(0), theta={"vase": 0.2, "toy": 0.4})
         xs = [t["gamma"]["toy"] for t in result["trials"]]
         ys = [t["clearance"]["toy"] for t in result["trials"]]
-        ax.plot(xs, ys, "-o", color=colour, ms=6 - 2 * k, lw=1.2,
-                label=f"{name}: " + " → ".join(f"{x:.2g}" for x in xs[:5]) + (" …" if len(xs) > 5 else ""))
+        ax.plot(xs, ys, "o", color=colour, ms=9 - 4 * k, mfc="white" if k == 0 else colour, zorder=3,
+                label=f"{name}: γ_toy " + " → ".join(f"{x:.2g}" for x in xs[:5]) + (" …" if len(xs) > 5 else ""))
+        done = "satisfied" if result["satisfied"] else "not satisfied"
+        bx.plot(range(1, len(ys) + 1), ys, "-o", color=colour, ms=7 - 2 * k, mfc="white" if k == 0 else colour,
+                label=f"{name}: {done} after {len(ys) - 1} prompts")
     ax.set_xscale("log")
     ax.set_xlabel("γ_toy")
     ax.set_ylabel("min clearance toy [m]")
-    ax.set_title("Environment A: the paper's rule goes back and forth; adaptive halves its step", fontsize=10)
+    ax.set_title("Environment A: clearance against γ_toy", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
+    bx.set_xlabel("trial")
+    bx.set_ylabel("min clearance toy [m]")
+    bx.set_title("the paper's rule goes back and forth; adaptive halves its step", fontsize=10)
+    bx.grid(alpha=0.3)
+    bx.set_ylim(0.5, 1.1)
+    bx.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
     fig.savefig(path, bbox_inches="tight")
     plt.close(fig)
 
