@@ -140,6 +140,19 @@ def sweep_diagnosis(record: dict, updater: str = "adaptive", limit: int = 25) ->
     return counts
 
 
+def compare_readers(real: dict, oracle: dict) -> dict[str, tuple[int, int]]:
+    """Per updater: users satisfied with the oracle but not the interpreter, and the other way
+    (the same seed gives the same users, theta* and bands, in both)."""
+    out = {}
+    for n in rows(real):
+        pairs = list(zip(real["users"], oracle["users"]))
+        assert all(a["index"] == b["index"] and a["bands"] == b["bands"] for a, b in pairs)
+        only_oracle = sum(b["results"][n]["satisfied"] and not a["results"][n]["satisfied"] for a, b in pairs)
+        only_real = sum(a["results"][n]["satisfied"] and not b["results"][n]["satisfied"] for a, b in pairs)
+        out[n] = (only_oracle, only_real)
+    return out
+
+
 def throughput(run: dict) -> tuple[float, float | None]:
     overall = run["episodes"] / run["seconds"]
     rest = run["seconds"] - (run["first_user_seconds"] or 0)
@@ -274,6 +287,12 @@ def main() -> None:
           f"median {r['median_prompts']}, violations {r['barrier_violations']}")
     results["big"] = {"summary": record["summary"], "run": run, "wall": wall}
     oracle_record = json.loads((out / "oracle.json").read_text())
+    real_record = json.loads((out / "real.json").read_text())
+    paired = compare_readers(real_record, oracle_record)
+    print("\nthe same users, real interpreter against oracle: " +
+          "; ".join(f"{n}: {a} satisfied only with the oracle, {b} only with the interpreter"
+                    for n, (a, b) in paired.items()))
+    results["paired"] = paired
     diagnosis = sweep_diagnosis(oracle_record, limit=3 if a.quick else 25)
     print("\nadaptive, oracle, unsatisfied users: " + ", ".join(f"{k} {v}" for k, v in diagnosis.items()))
     results["diagnosis"] = dict(diagnosis)
