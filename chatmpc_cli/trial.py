@@ -27,12 +27,6 @@ class Trial:
     seconds: dict[str, float] = field(default_factory=dict)   # episode, pictures
     outcome: dict = field(default_factory=dict)   # type -> outcome.Outcome of the prompt before this trial
 
-    @property
-    def label(self) -> str:
-        from .render import trial_label
-
-        return trial_label(self.number, self.episode, self.prompt)
-
     def summary(self, env: Environment) -> dict:
         """What the profile keeps of a trial (the episode itself is not stored)."""
         e = self.episode

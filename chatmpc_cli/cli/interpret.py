@@ -1,4 +1,4 @@
-"""``chatmpc interpret``: what sentences do to theta, without running the robot."""
+"""``chatmpc interpret``: what sentences do to θ, without running the robot."""
 
 from __future__ import annotations
 
@@ -9,25 +9,26 @@ from typing import List, Optional
 
 import typer
 
-from .common import ENV_HELP, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, err_console, \
-    fail, load_env
+from .common import ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, \
+    err_console, fail, load_env
 
 
 def interpret(
     text: Optional[List[str]] = typer.Argument(
-        None, help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
+        None, metavar="[TEXT]",
+        help="Prompts, one per argument. Without any, one prompt per line is read from standard input."
     ),
-    env: str = typer.Option("A", "--env", "-e", help=ENV_HELP),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
-    update: Optional[str] = typer.Option(None, "--update", help=UPDATE_HELP),
-    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
+    env: str = typer.Option("A", "--env", "-e", metavar=ENV_METAVAR, help=ENV_HELP),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
+    update: Optional[str] = typer.Option(None, "--update", metavar="RULE", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
 ) -> None:
-    """Show how prompts change theta: the update marker and gamma before and after.
+    """Show how prompts change θ: the update marker and γ before and after.
 
-    Theta (and the updater's state) starts at the environment's gamma0 and is
-    carried from one prompt to the next.  A reading the interpreter is unsure of is
-    shown with the question the chat would ask, and not applied.
+    θ (and the updater's state) starts at the environment's gamma0 and is carried
+    from one prompt to the next.  A reading the interpreter is unsure of is shown
+    with the question the chat would ask, and not applied.
     """
     from rich.markup import escape
     from rich.table import Table

@@ -8,19 +8,23 @@ from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, \
-    err_console, fail, load_env, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, \
+    console, err_console, fail, load_env, trial_runner
 
 
 def replay(
-    prompts: Path = typer.Argument(..., help="Text file with one prompt per line (blank lines and # comments skipped)."),
-    env: Optional[List[str]] = typer.Option(None, "--env", "-e", help=ENV_HELP + " Repeatable; default A."),
-    profile: Optional[Path] = typer.Option(None, "--profile", "-p", help="Start from this profile's θ (read only)."),
-    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", help="Folder for the pictures and report.md."),
-    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write every trial as JSON here."),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
-    update: Optional[str] = typer.Option(None, "--update", help=UPDATE_HELP),
-    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
+    prompts: Path = typer.Argument(..., metavar="PROMPT_FILE",
+                                   help="Text file with one prompt per line (blank lines and # comments skipped)."),
+    env: Optional[List[str]] = typer.Option(None, "--env", "-e", metavar=ENV_METAVAR,
+                                            help=ENV_HELP + " Repeatable; default A."),
+    profile: Optional[Path] = typer.Option(None, "--profile", "-p", metavar="FILE",
+                                           help="Start from this profile's θ (read only)."),
+    out: Path = typer.Option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for the pictures and report.md."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH",
+                                             help="Also write every trial as JSON here."),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
+    update: Optional[str] = typer.Option(None, "--update", metavar="RULE", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
 ) -> None:
     """Replay a prompt file: Trial 1 without a prompt, then one trial per prompt, in each environment.
 
@@ -32,7 +36,7 @@ def replay(
 
     from rich.markup import escape
 
-    from ..files import write_atomic
+    from ..files import slug, write_atomic
     from ..interpreter import Interpreter, ModelError
     from ..profile import ProfileError, read_profile
     from ..replay import PromptFileError, markdown_report, read_prompt_file, replay_environment, trial_record
@@ -77,7 +81,8 @@ def replay(
     runs = []
     for e in environments:
         session = Session(e, out=out, model=model, interpreter=interpreter, theta=theta0,
-                          runner=trial_runner, draw=False, updater=updater.name, update_constant=update_constant)
+                          runner=trial_runner, draw=False, picture_tag=f"replay-{slug(Path(prompts).stem)}-",
+                          updater=updater.name, update_constant=update_constant)
         console.print(f"[bold]Environment {escape(e.name)}[/]  ({escape(e.source)})")
         for note in session.notes:
             console.print(f"  [yellow]note:[/] {escape(note)}", soft_wrap=True)
