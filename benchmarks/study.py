@@ -7,6 +7,7 @@ Runs ``chatmpc study`` as separate processes (each on a local Dask cluster):
 
   real        --users over A, B and --random environments, paper and adaptive, the real interpreter
   oracle      the same users with the true markers (the updaters alone)
+  paper       --paper-users in A and B alone, the real interpreter
   throughput  --throughput users with the real interpreter on 1 and on 2 workers: episodes per
               second, overall and after the first user (cluster start and model loading excluded)
   big         --big users, adaptive only, with the oracle: does a run of that size complete, and how long
@@ -248,6 +249,7 @@ def main() -> None:
     p.add_argument("--random", type=int, default=200)
     p.add_argument("--big", type=int, default=10000)
     p.add_argument("--throughput", type=int, default=150)
+    p.add_argument("--paper-users", type=int, default=200, help="users in A and B alone (half each)")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", type=Path, default=None)
     p.add_argument("--json", type=Path, default=None)
@@ -255,7 +257,7 @@ def main() -> None:
     p.add_argument("--quick", action="store_true")
     a = p.parse_args()
     if a.quick:
-        a.users, a.random, a.big, a.throughput = 6, 1, 12, 4
+        a.users, a.random, a.big, a.throughput, a.paper_users = 6, 1, 12, 4, 4
     out = a.out or Path(tempfile.mkdtemp(prefix="chatmpc-study-"))
     out.mkdir(parents=True, exist_ok=True)
     base = ["--env", "A", "--env", "B", "--random", str(a.random), "--budget", "8", "--seed", "0"]
@@ -268,6 +270,10 @@ def main() -> None:
                                   "--workers", str(a.workers))
         print_run(name, record, run, wall)
         results[name] = {"summary": record["summary"], "run": run, "wall": wall}
+    record, run, wall = study(out / "paper-environments", "--env", "A", "--env", "B", "--budget", "8", "--seed", "0",
+                              "--users", str(a.paper_users), *both, *real_flag, "--workers", str(a.workers))
+    print_run("the paper's environments", record, run, wall)
+    results["paper-environments"] = {"summary": record["summary"], "run": run, "wall": wall}
     print("\n## Throughput (episodes per second)")
     print("| workers | users | episodes | seconds | overall | after the first user |")
     print("|---|---|---|---|---|---|")

@@ -140,7 +140,7 @@ def _median(values: Sequence[float]) -> float:
 
 def _unsatisfied(settings, users) -> list[str]:
     lines = ["| updater | unsatisfied | last prompt: as asked | opposite | no change | at bound | misread / "
-             "nothing asked |", "|---|---|---|---|---|---|---|"]
+             "nothing asked | ending in a two-θ oscillation |", "|---|---|---|---|---|---|---|---|"]
     for n in settings.updaters:
         counts = collections.Counter()
         left = [u["results"][n] for u in users if not u["results"][n]["satisfied"]]
@@ -154,8 +154,14 @@ def _unsatisfied(settings, users) -> list[str]:
             else:
                 counts["other"] += 1
         lines.append(f"| {n} | {len(left)} | {counts['as asked']} | {counts['opposite']} | {counts['no change']} | "
-                     f"{counts['at bound']} | {counts['other']} |")
+                     f"{counts['at bound']} | {counts['other']} | {sum(oscillates(r) for r in left)} |")
     return lines
+
+
+def oscillates(result: dict) -> bool:
+    """Do the last four trials visit at most two θ (back and forth across the band)?"""
+    thetas = [tuple(sorted(t["gamma"].items())) for t in result["trials"]]
+    return len(thetas) >= 4 and len(set(thetas[-4:])) <= 2
 
 
 # ----------------------------------------------------------------------------- pictures

@@ -205,5 +205,17 @@ def test_a_finished_study_is_not_overwritten_without_resume(tmp_path):
     assert {"update", "environment", "users", "satisfied", "satisfied_fraction", "median_prompts",
             "barrier_violations", "interpreter_errors"} <= set(record["summary"][0])
     assert [u["index"] for u in record["users"]] == [0, 1]
-    for name in ("report.md", "curve.png", "prompts.png", "summary.json", "users.jsonl"):
+    for name in ("report.md", "curve.png", "prompts.png", "summary.json", "users.jsonl", "settings.json"):
         assert (tmp_path / "s" / name).exists(), name
+    report = (tmp_path / "s" / "report.md").read_text()
+    assert "| paper | 2 |" in report and "ending in a two-θ oscillation" in report and "![curve](curve.png)" in report
+
+
+def test_oscillation_is_two_thetas_back_and_forth():
+    from chatmpc_cli.study_report import oscillates
+
+    def result(*toys):
+        return {"trials": [{"gamma": {"vase": 0.2, "toy": g}} for g in toys]}
+    assert oscillates(result(0.4, 0.2, 0.4, 0.2, 0.4))
+    assert not oscillates(result(0.4, 0.2, 0.283, 0.238))
+    assert not oscillates(result(0.4, 0.2, 0.4))
