@@ -265,46 +265,50 @@ def plot_paths(users, settings, environments, path: Path) -> Path | None:
     episodes = Episodes(Parts())
     cols = min(2, len(chosen))
     rows = math.ceil(len(chosen) / cols)
-    plt, fig, axes = _figure(6.2 * cols, 4.2 * rows)
+    plt, fig, _ = _figure(6.2 * cols, 4.2 * rows)
     fig.clf()
     grid = np.exp(np.linspace(math.log(0.01), 0.0, 33))
     for k, u in enumerate(chosen):
-        ax = fig.add_subplot(rows, cols, k + 1)
-        env = by_name[u["environment"]]
-        last = settings.updaters[-1]
-        counts = collections.Counter(t for n in settings.updaters for tr in u["results"][n]["trials"][1:]
-                                     if tr["meant"] for t, s in tr["meant"].items() if s)
-        t = counts.most_common(1)[0][0] if counts else env.types[0]
-        held = dict(u["results"][last]["trials"][-1]["gamma"])
-        stair = [episodes.run(env, {**held, t: float(g)}).min_clearance_by_type()[t] for g in grid]
-        ax.plot(grid, stair, color="0.6", marker=".", ms=3, lw=1.2, label="clearance at γ, others held")
-        band = u["bands"].get(t)
-        if band:
-            ax.axhspan(band[0], band[1], color="#2ca02c", alpha=0.15, label="the user's band")
-        for j, n in enumerate(settings.updaters):
-            trials = u["results"][n]["trials"]
-            xs = [tr["gamma"][t] for tr in trials]
-            ys = [tr["clearance"][t] for tr in trials]
-            first = j == 0
-            ax.plot(xs, ys, "-o", color=_colour(n, j), ms=9 if first else 4.5, lw=1.4 if first else 1.1,
-                    mfc="white" if first else _colour(n, j), alpha=0.9, zorder=3 + j,
-                    label=f"{n}: {'satisfied' if u['results'][n]['satisfied'] else 'not satisfied'} "
-                          f"after {len(trials) - 1} prompts")
-            seen: dict = {}
-            for i, (x, y) in enumerate(zip(xs, ys)):
-                spot = (round(math.log(x), 2), round(y, 2))
-                seen.setdefault(spot, []).append(str(i + 1))
-            for (lx, y), names in seen.items():
-                ax.annotate(",".join(names), (math.exp(lx), y), textcoords="offset points", fontsize=7,
-                            xytext=(-8, -12) if first else (6, 5), ha="right" if first else "left",
-                            color=_colour(n, j))
-        ax.set_xscale("log")
-        ax.set_xlabel(f"γ of {t}")
-        ax.set_ylabel(f"min clearance {t} [m]")
-        others = sum(b is not None for k, b in u["bands"].items() if k != t)
-        also = f"; {others} other type{'s' if others > 1 else ''} banded" if others else ""
-        ax.set_title(f"user {u['index']} in {env.name}: trials in order{also}", fontsize=10)
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7, loc="best")
+        _path_panel(fig.add_subplot(rows, cols, k + 1), u, settings, by_name[u["environment"]], episodes, grid)
     fig.tight_layout()
     return _save(plt, fig, path)
+
+
+def _path_panel(ax, u: dict, settings, env, episodes, grid) -> None:
+    """One user: the staircase of the type it talked about most, its band, each updater's trials."""
+    counts = collections.Counter(t for n in settings.updaters for tr in u["results"][n]["trials"][1:]
+                                 if tr["meant"] for t, s in tr["meant"].items() if s)
+    t = counts.most_common(1)[0][0] if counts else env.types[0]
+    held = dict(u["results"][settings.updaters[-1]]["trials"][-1]["gamma"])
+    stair = [episodes.run(env, {**held, t: float(g)}).min_clearance_by_type()[t] for g in grid]
+    ax.plot(grid, stair, color="0.6", marker=".", ms=3, lw=1.2, label="clearance at γ, others held")
+    band = u["bands"].get(t)
+    if band:
+        ax.axhspan(band[0], band[1], color="#2ca02c", alpha=0.15, label="the user's band")
+    for j, n in enumerate(settings.updaters):
+        _path_line(ax, u["results"][n], t, n, j)
+    ax.set_xscale("log")
+    ax.set_xlabel(f"γ of {t}")
+    ax.set_ylabel(f"min clearance {t} [m]")
+    others = sum(b is not None for other, b in u["bands"].items() if other != t)
+    also = f"; {others} other type{'s' if others > 1 else ''} banded" if others else ""
+    ax.set_title(f"user {u['index']} in {env.name}: trials in order{also}", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, loc="best")
+
+
+def _path_line(ax, result: dict, t: str, name: str, j: int) -> None:
+    """One updater's trials as (gamma, clearance) of type t, numbered (several numbers on a revisited point)."""
+    trials = result["trials"]
+    xs = [tr["gamma"][t] for tr in trials]
+    ys = [tr["clearance"][t] for tr in trials]
+    first, colour = j == 0, _colour(name, j)
+    ax.plot(xs, ys, "-o", color=colour, ms=9 if first else 4.5, lw=1.4 if first else 1.1,
+            mfc="white" if first else colour, alpha=0.9, zorder=3 + j,
+            label=f"{name}: {'satisfied' if result['satisfied'] else 'not satisfied'} after {len(trials) - 1} prompts")
+    seen: dict = {}
+    for i, (x, y) in enumerate(zip(xs, ys)):
+        seen.setdefault((round(math.log(x), 2), round(y, 2)), []).append(str(i + 1))
+    for (lx, y), names in seen.items():
+        ax.annotate(",".join(names), (math.exp(lx), y), textcoords="offset points", fontsize=7,
+                    xytext=(-8, -12) if first else (6, 5), ha="right" if first else "left", color=colour)
