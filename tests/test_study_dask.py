@@ -89,6 +89,11 @@ def test_a_scheduler_and_worker_and_two_local_workers_give_the_in_process_json(t
     assert sum(r["prompts"] for r in record["summary"] if r["environment"] == "all") > 0
     runs_logged = [json.loads(line) for line in (tmp_path / "two" / "runs.jsonl").read_text().splitlines()]
     assert runs_logged[0]["workers"] == 2 and runs_logged[0]["users"] == 5
+    from distributed import Client
+
+    with Client(scheduler, timeout=30) as client:     # the worker loaded the model once, for every task
+        loaded = client.run(lambda: sorted(map(str, __import__("chatmpc_cli.study_dask").study_dask._INTERPRETERS)))
+    assert list(loaded.values()) == [["None"]]
 
 
 def _study_process(out: Path, *extra: str) -> subprocess.Popen:
