@@ -76,6 +76,7 @@ class Chat:
         for line in self.outcome_lines(trial):
             self.say(f"  {line}")
         self.show_pictures(trial)
+        self.show_warnings()
         if self.preview:
             self.show_preview()
 
@@ -128,6 +129,12 @@ class Chat:
         trials = self.session.current_trials
         previous = trials[-1] if trials else None
         self.show_trial(self.session.run_trial(), previous)
+
+    def show_warnings(self) -> None:
+        """Say once, in the turn, what the session could not write (a profile save, pictures)."""
+        for warning in self.session.warnings:
+            self.say(f"  [yellow]note:[/] {shown(warning, 400)}")
+        self.session.warnings.clear()
 
     def after_change(self, change: Change, always: bool = False) -> None:
         types = self.session.env.types
@@ -207,7 +214,13 @@ class Chat:
         elif name == "env":
             self.switch(arg)
         elif name == "save":
-            path = s.save()
+            try:
+                path = s.save()
+            except OSError as exc:
+                from .files import reason
+
+                self.problem(f"profile {s.profile_path} not saved ({reason(exc)}); the changes are kept")
+                return True
             self.say(f"profile saved: {shown(str(path))}" if path else "no profile to save")
         else:
             self.problem(f"unknown command /{name}; type /help for the commands")
@@ -276,9 +289,12 @@ class Chat:
         if self.echo:
             self.say(f"[dim]{PROMPT}[/]{shown(line, None)}")
         if text.startswith("/"):
-            return self.command(text)
-        self.sentence(text)
-        return True
+            going_on = self.command(text)
+        else:
+            self.sentence(text)
+            going_on = True
+        self.show_warnings()
+        return going_on
 
     def run(self, lines, on_interrupt: Callable[[], bool] | None = None) -> str:
         """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended.

@@ -29,19 +29,14 @@ class Parts:
         self._base_interpreter = interpreter
         self.max_controllers = max_controllers              # keep only the most recently used
         self._controllers: OrderedDict[str, object] = OrderedDict()
-        self._models: dict[tuple, dict] = {}                # compiled subproblems, by controller settings
         self._interpreters: dict[tuple[str, ...], object] = {}
 
     def controller(self, env: "Environment"):
-        """The controller for ``env`` (one per environment file).  Controllers with the same
-        horizon, dt, weights and input bound share their compiled subproblems, which hold
-        no obstacle data, so a new environment costs no compilation."""
+        """The controller for ``env`` (one per environment file)."""
         if env.source not in self._controllers:
             from .controller import Controller
 
-            c = env.controller
-            key = (c.horizon, c.dt, tuple(c.Q), tuple(c.R), tuple(c.P), c.u_max)
-            self._controllers[env.source] = Controller(env, models=self._models.setdefault(key, {}))
+            self._controllers[env.source] = Controller(env)
         self._controllers.move_to_end(env.source)
         while self.max_controllers is not None and len(self._controllers) > self.max_controllers:
             self._controllers.popitem(last=False)

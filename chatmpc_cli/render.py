@@ -42,10 +42,21 @@ def env_title(name: str) -> str:
     return f"Environment {name}" if len(name) <= 2 else name
 
 
+def as_written(fig) -> None:
+    """Every text of ``fig`` is drawn as written: a '$' in a type name or prompt is not
+    mathtext.  Called before anything draws the figure (saving, measuring a legend)."""
+    from matplotlib.text import Text
+
+    for text in fig.findobj(Text):
+        text.set_parse_math(False)
+
+
 def save(fig, path: Path, drawings: Sequence[TrialDrawing]) -> Path:
-    """Write atomically (a reader never sees half a picture); the PNG says which trials it shows."""
+    """Write atomically (a reader never sees half a picture); the PNG says which trials it shows.
+    Every text is drawn as written (:func:`as_written`)."""
     from .files import write_atomic
 
+    as_written(fig)
     shown = ",".join(str(d.number) for d in drawings)
     meta = {"Software": "chatmpc", "Description": f"trials: {shown}"}
     return write_atomic(Path(path), lambda f: fig.savefig(f, dpi=DPI, bbox_inches="tight", format="png",
@@ -217,6 +228,7 @@ def _legends(fig, ax, trials: list, room: list) -> None:
         legend = trials_legend(fig, ax, trials)
         ax.add_artist(legend)                      # kept when the next legend is made ...
         legend.set_clip_on(False)                  # ... and, outside the axes, not clipped away
+        as_written(fig)
         fig.draw_without_rendering()               # where the trials' legend ends
         top = legend.get_window_extent().transformed(ax.transAxes.inverted()).y0 - 0.02
     from matplotlib.transforms import offset_copy

@@ -61,7 +61,15 @@ app.command("replay")(replay.replay)
 app.command("study")(study.study)
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A library warning is one line of the terminal, not a source listing."""
+    err_console.print(f"[yellow]warning:[/] {message}", soft_wrap=True, highlight=False)
+
+
 def main() -> None:
+    import warnings
+
+    warnings.showwarning = _show_warning
     try:
         app()
     except KeyboardInterrupt:

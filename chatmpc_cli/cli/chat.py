@@ -10,8 +10,9 @@ from typing import Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, \
-    console, err_console, fail, import_controller, load_env, relative, trial_runner
+from ..files import reason
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_out_file, \
+    check_out_folder, check_updater, console, err_console, fail, load_env, relative, trial_runner
 
 PICTURE_TIMEOUT = 60.0      # seconds the chat waits at exit for its last pictures
 
@@ -40,13 +41,16 @@ def chat(
 
     updater = check_updater(update, update_constant)
     environment = load_env(env)
-    _check(Path(out), model)
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
-    session, remarks = _open(environment, profile_path, Path(out), model, updater, update_constant)
-    for remark in remarks:
-        console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
-    import_controller()
-    code, loading = _talk(session, Path(out), profile_path, preview)
+    _check(Path(out), profile_path, model)
+    lock = _lock(profile_path)
+    try:
+        session, remarks = _open(environment, profile_path, Path(out), model, updater, update_constant)
+        for remark in remarks:
+            console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
+        code, loading = _talk(session, Path(out), profile_path, preview)
+    finally:
+        lock.release()
     if loading:           # a model half imported: leave without waiting for its thread
         sys.stdout.flush()
         sys.stderr.flush()
@@ -55,20 +59,35 @@ def chat(
         raise typer.Exit(code)
 
 
-def _check(out: Path, model: str | None) -> None:
+def _check(out: Path, profile_path: Path, model: str | None) -> None:
     """The options that can be checked before any work."""
     from ..interpreter import ModelError
     from ..interpreter.embedding import resolve_model
 
-    if out.exists() and not out.is_dir():
-        fail(f"--out {out}: exists and is not a folder")
+    check_out_folder("--out", out)
+    check_out_file("--profile", profile_path, streams=False)
     try:
         resolve_model(model)
     except ModelError as exc:
         fail(str(exc))
 
 
-def _open(environment, profile_path: Path, out: Path, model: str | None, updater, update_constant: float | None):
+def _lock(profile_path: Path):
+    """One chat per profile: a second one is refused, naming the first."""
+    from ..profile import ProfileError, ProfileLock
+
+    lock = ProfileLock(profile_path, "chatmpc chat")
+    try:
+        lock.acquire()
+    except ProfileError as exc:
+        fail(str(exc))
+    except OSError as exc:
+        fail(f"--profile {profile_path}: cannot be locked ({reason(exc)})")
+    return lock
+
+
+def _open(environment, profile_path: Path, out: Path, model: str | None, updater,
+          update_constant: float | None):
     from ..profile import ProfileError
     from ..session import open_session
 
@@ -79,7 +98,7 @@ def _open(environment, profile_path: Path, out: Path, model: str | None, updater
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:
-        fail(f"profile {profile_path}: cannot be moved aside ({exc.strerror or exc})")
+        fail(f"profile {profile_path}: cannot be moved aside ({reason(exc)})")
 
 
 def _talk(session, out: Path, profile_path: Path, preview: bool) -> tuple[int, bool]:
@@ -94,12 +113,9 @@ def _talk(session, out: Path, profile_path: Path, preview: bool) -> tuple[int, b
     loader = ModelLoader(session)
     talk = Chat(session, console, echo=not sys.stdin.isatty(), preview=preview and terminal, loader=loader)
     leave_on_signals()
-    how, code = "interrupted", 0
+    how, code, unsaved = "interrupted", 0, 0
     try:
-        try:
-            talk.trial()
-        except OSError as exc:
-            fail(f"cannot write to {out} or {profile_path} ({exc.strerror or exc})")
+        talk.trial()
         console.print("Type a sentence about the obstacles, or /help.  /quit (or Ctrl-D) leaves.")
         loader.start()
         how = talk.run(line_reader(out / "chat-history.txt"), on_interrupt=lambda: terminal)
@@ -111,8 +127,8 @@ def _talk(session, out: Path, profile_path: Path, preview: bool) -> tuple[int, b
         err_console.print(f"[bold red]error:[/] {shown(str(exc), 400)}", soft_wrap=True)
         how, code = "no sentence model", 2
     finally:
-        _finish(session, how, profile_path)
-    return code, loader.loading
+        unsaved = _finish(session, how, profile_path)
+    return code or unsaved, loader.loading
 
 
 def _session_folder(out: Path) -> Path:
@@ -125,12 +141,16 @@ def _session_folder(out: Path) -> Path:
     return out / stamp
 
 
-def _finish(session, how: str, profile_path: Path) -> None:
-    """Write the last pictures and save the profile, however the chat ended; quietly if the terminal is gone."""
+def _finish(session, how: str, profile_path: Path) -> int:
+    """Write the last pictures and save the profile, however the chat ended; quietly if the terminal is gone.
+    Returns 1 when the profile could not be saved (its θ is printed, so nothing is lost), else 0."""
     import signal
+
+    from ..terminal import shown
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)      # nothing interrupts the last writes
     worker = session.picture_worker
+    code = 0
     try:
         waiting = worker is not None and worker.pending()
         if waiting:
@@ -141,13 +161,20 @@ def _finish(session, how: str, profile_path: Path) -> None:
         try:
             saved = session.save()
         except OSError as exc:
-            _print(f"[bold red]error:[/] profile {relative(profile_path)} not saved ({exc.strerror or exc})", err=True)
-        else:
+            theta = "  ".join(f"{t}={g:.6g}" for t, g in session.theta.items())
+            _print(f"[bold red]error:[/] profile {relative(profile_path)} not saved ({shown(reason(exc))}); "
+                   f"θ was {shown(theta, None)}", err=True)
+            code = 1
+        for warning in session.warnings:          # a save that worked after failed ones says so
+            _print(f"[yellow]note:[/] {shown(warning, 400)}")
+        session.warnings.clear()
+        if not code:
             _print(f"\n{how}: profile saved to {relative(saved)}" if saved else f"\n{how}")
         if not drawn:
             _print("[yellow]note:[/] some pictures were not finished in time", err=True)
     finally:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+    return code
 
 
 def _print(text: str, err: bool = False) -> None:
