@@ -247,7 +247,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--users", type=int, default=1000)
     p.add_argument("--random", type=int, default=200)
-    p.add_argument("--big", type=int, default=10000)
+    p.add_argument("--big", type=int, default=10000, help="0: skip the large run")
     p.add_argument("--throughput", type=int, default=150)
     p.add_argument("--paper-users", type=int, default=200, help="users in A and B alone (half each)")
     p.add_argument("--workers", type=int, default=2)
@@ -285,13 +285,14 @@ def main() -> None:
         print(f"| {w} | {run['users']} | {run['episodes']} | {run['seconds']:.1f} | {overall:.1f} | "
               f"{'—' if steady is None else f'{steady:.1f}'} |")
         results["throughput"].append({"workers": w, **run, "overall": overall, "steady": steady})
-    record, run, wall = study(out / "big", *base, "--users", str(a.big), "--update", "adaptive", "--oracle",
-                              "--workers", str(a.workers))
-    r = rows(record)["adaptive"]
-    print(f"\n## {a.big} users (adaptive, oracle, {a.workers} workers): completed in {run['seconds']:.0f} s "
-          f"(process {wall:.0f} s), {run['episodes']} episodes, satisfied {100 * r['satisfied_fraction']:.1f} %, "
-          f"median {r['median_prompts']}, violations {r['barrier_violations']}")
-    results["big"] = {"summary": record["summary"], "run": run, "wall": wall}
+    if a.big:
+        record, run, wall = study(out / "big", *base, "--users", str(a.big), "--update", "adaptive", "--oracle",
+                                  "--workers", str(a.workers))
+        r = rows(record)["adaptive"]
+        print(f"\n## {a.big} users (adaptive, oracle, {a.workers} workers): completed in {run['seconds']:.0f} s "
+              f"(process {wall:.0f} s), {run['episodes']} episodes, satisfied {100 * r['satisfied_fraction']:.1f} %, "
+              f"median {r['median_prompts']}, violations {r['barrier_violations']}")
+        results["big"] = {"summary": record["summary"], "run": run, "wall": wall}
     oracle_record = json.loads((out / "oracle.json").read_text())
     real_record = json.loads((out / "real.json").read_text())
     paired = compare_readers(real_record, oracle_record)
