@@ -8,6 +8,7 @@ from typing import List, Optional
 
 import typer
 
+from ..terminal import shown
 from .common import DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, console, err_console, fail, load_env
 
 
@@ -85,7 +86,7 @@ def _run(settings, named, out: Path, json_path, workers, scheduler, resume) -> N
     environments = _environments(settings, named, out)
     todo = [i for i in range(settings.users) if i not in done]
     if resume:
-        console.print(f"resuming {out}: {len(done)} of {settings.users} users already done")
+        console.print(f"resuming {shown(out, None)}: {len(done)} of {settings.users} users already done", soft_wrap=True)
     if todo and not workers and not scheduler and not settings.oracle:
         _load_model(settings.model)
     started = time.perf_counter()
@@ -188,9 +189,9 @@ def _finish(settings, environments, store, out: Path, json_path) -> None:
         fail(f"cannot write the results ({exc.strerror or exc}: {getattr(exc, 'filename', '') or out})")
     print_summary(console, summary, settings)
     for kind, path in pictures.items():
-        console.print(f"{kind:10s} {path}", markup=False)
+        console.print(f"{kind:10s} {shown(path, None)}", soft_wrap=True)
     if json_path is not None:
-        console.print(f"record     {json_path}", markup=False)
+        console.print(f"record     {shown(json_path, None)}", soft_wrap=True)
 
 
 def _dumps(payload) -> str:
