@@ -157,10 +157,14 @@ class Controller:
                               "instead, which is slower", RuntimeWarning, stacklevel=3)
         return CvxpySubproblem(self.pred, self.M)
 
-    def reset(self) -> None:
-        """Forget the warm start (call between episodes)."""
+    def reset(self, solvers: bool = False) -> None:
+        """Forget the warm start (call between episodes).  With ``solvers`` also drop the
+        Clarabel solvers kept from earlier solves: the next episode is then bitwise the same
+        whatever ran before it (a study's users, on any worker)."""
         self._previous_U: np.ndarray | None = None
         self._working = np.zeros((self.N, self.J), bool)                  # rows (i, j); i = 0 unused
+        if solvers and hasattr(self.subproblem, "forget"):
+            self.subproblem.forget()
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""

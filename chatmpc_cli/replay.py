@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Callable, Mapping, NamedTuple, Sequence
 
 from .environment import Environment
+from .outcome import labels
 from .files import NotRegularFile, read_input, reason, split_lines
 from .session import Session, SessionError, Trial
 
@@ -203,6 +204,7 @@ def trial_record(trial: Trial, gamma_before: Mapping[str, float] | None = None, 
         "gamma_before": dict(gamma_before) if gamma_before is not None else None,
         "changed": trial.changed,
         "note": note or trial.note or None,
+        "outcome": labels(trial.outcome) if trial.prompt is not None else None,
         "episode": trial.episode.to_dict(),
     }
 

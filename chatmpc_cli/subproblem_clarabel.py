@@ -126,6 +126,10 @@ class ClarabelSubproblem:
         cones = [clarabel.ZeroConeT(4 * N), clarabel.NonnegativeConeT(4 * N + (C if soft else 0))]
         return cones + [clarabel.SecondOrderConeT(4)] * C
 
+    def forget(self) -> None:
+        """Drop the kept solvers (each keeps data from its last solve)."""
+        self._patterns.clear()
+
     # ---------------------------------------------------------------- solving
     def solve(self, x: np.ndarray, rows: BarrierRows, soft: bool = False, fresh: bool = False):
         """(U (N, 2), slack (C,) or None), or None when Clarabel finds no solution."""

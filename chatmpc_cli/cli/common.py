@@ -19,6 +19,10 @@ ENV_HELP = "Environment: A or B (shipped with ChatMPC, any case) or the path of 
 ENV_METAVAR = "NAME|FILE"
 MODEL_HELP = "Sentence model: a SentenceTransformer folder, or a name already in the local cache " \
              "(default: all-MiniLM-L6-v2, shipped). Nothing is ever downloaded."
+UPDATE_HELP = ("Parameter updater f_up: paper (θ ← d^s θ), additive (θ + d s) or adaptive (the paper's step, "
+               "halved for a type each time its marker reverses). Default: adaptive.")
+UPDATE_CONSTANT_HELP = ("The update constant d for every type, instead of the environment's update_constant "
+                        "(above 1 for paper and adaptive; a step in γ for additive, default 0.1).")
 
 
 class UsageError(Exception):
@@ -101,6 +105,22 @@ def parse_gamma_options(values: List[str] | None, types: Sequence[str]) -> dict[
             raise UsageError(f"--gamma {t} given twice ({out[t]:g} and {value:g}); give each type once")
         out[t] = value
     return out
+
+
+def check_updater(name: str | None, constant: float | None, option: str = "--update"):
+    """The updater named by an option, its constant checked; one-line error, exit 2, otherwise."""
+    from ..interpreter.updater import DEFAULT_UPDATER, UPDATER_NAMES, check_constant, get_updater
+
+    try:
+        updater = get_updater(name or DEFAULT_UPDATER)
+    except ValueError:
+        fail(f"{option} {name!r}: expected {', '.join(UPDATER_NAMES)}")
+    if constant is not None:
+        try:
+            check_constant("every type", float(constant), updater.mode)
+        except ValueError as exc:
+            fail(f"--update-constant {constant:g}: {exc} (updater {updater.name})")
+    return updater
 
 
 def relative(path) -> str:

@@ -8,7 +8,8 @@ from typing import List, Optional
 
 import typer
 
-from .common import ENV_HELP, ENV_METAVAR, MODEL_HELP, console, err_console, fail, load_env
+from .common import ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_updater, console, \
+    err_console, fail, load_env
 
 
 def interpret(
@@ -18,25 +19,25 @@ def interpret(
     ),
     env: str = typer.Option("A", "--env", "-e", metavar=ENV_METAVAR, help=ENV_HELP),
     model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
-    update: str = typer.Option("multiplicative", "--update", metavar="RULE",
-                               help="Parameter updater: multiplicative or additive."),
+    update: Optional[str] = typer.Option(None, "--update", metavar="RULE", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object per prompt instead of tables."),
 ) -> None:
     """Show how prompts change θ: the update marker and γ before and after.
 
-    θ starts at the environment's gamma0 and is carried from one prompt to the next.
-    A reading the interpreter is unsure of is shown with the question the chat would
-    ask, and not applied.
+    θ (and the updater's state) starts at the environment's gamma0 and is carried
+    from one prompt to the next.  A reading the interpreter is unsure of is shown
+    with the question the chat would ask, and not applied.
     """
     from rich.table import Table
 
     from ..files import iter_lines, json_text
-    from ..interpreter import MAX_PROMPT_CHARS, MODES, Interpreter, ModelError, PromptError
+    from ..interpreter import MAX_PROMPT_CHARS, Interpreter, ModelError, PromptError
     from ..terminal import shown
 
+    updater = check_updater(update, update_constant)
     environment = load_env(env)
-    if update not in MODES:
-        fail(f"--update {update!r}: expected {' or '.join(MODES)}")
+    constants = updater.constants(environment.update_constant, update_constant)
     interpreter = Interpreter(environment.types, model=model, aliases=environment.aliases)
     try:
         interpreter.load()
@@ -61,13 +62,12 @@ def interpret(
                 yield f"line {k}", line, None
 
     theta = {t: float(environment.gamma0[t]) for t in environment.types}
+    state: dict = {}
     failed = 0
     for where, prompt, problem in prompts():
         if problem is None:
             try:
-                result = interpreter.interpret(
-                    prompt, theta, environment.update_constant, mode=update
-                )
+                result = interpreter.interpret(prompt, theta, constants, mode=updater, state=state)
             except PromptError as exc:
                 problem = str(exc)
         if problem is not None:
@@ -78,7 +78,7 @@ def interpret(
             reading = result
             result = result.unapplied(f"unsure, and not confirmed ({result.question})")
             result = dataclasses.replace(result, marker=dict(reading.marker))
-        theta = dict(result.gamma_after)
+        theta, state = dict(result.gamma_after), dict(result.state)
         if as_json:
             sys.stdout.write(json_text(result.as_dict(), indent=None) + "\n")
             sys.stdout.flush()

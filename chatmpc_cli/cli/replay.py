@@ -7,8 +7,9 @@ from typing import List, Optional
 
 import typer
 
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, check_out_file, check_out_folder, err_console, \
-    fail, load_env, report_console, trial_runner, write_failed, write_json
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_out_file, \
+    check_out_folder, check_updater, err_console, fail, load_env, report_console, trial_runner, write_failed, \
+    write_json
 
 
 def replay(
@@ -26,6 +27,8 @@ def replay(
     model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|DIR", help=MODEL_HELP),
     resume: bool = typer.Option(False, "--resume", help="Carry on an interrupted replay of the same prompts from "
                                 "its last finished trial (kept in OUT/replay-progress.jsonl)."),
+    update: Optional[str] = typer.Option(None, "--update", metavar="RULE", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
 ) -> None:
     """Replay a prompt file: Trial 1 without a prompt, then one trial per line, in each environment.
 
@@ -37,6 +40,7 @@ def replay(
     from ..environment import load_environment
     from ..progress import PROGRESS_NAME, fingerprint
 
+    updater = check_updater(update, update_constant)
     lines = _read_lines(prompts)
     environments = _environments(env or ["A"])
     visited = _check_lines(prompts, lines, environments)
@@ -48,12 +52,14 @@ def replay(
     if not resume and (out / PROGRESS_NAME).exists():
         fail(f"{out / PROGRESS_NAME} holds the finished trials of an interrupted replay: add --resume to carry "
              "on, or remove the file to start afresh")
-    header = fingerprint(Path(prompts).resolve(), [e.source for e in environments], theta0, model)
+    header = {**fingerprint(Path(prompts).resolve(), [e.source for e in environments], theta0, model),
+              "updater": updater.name, "update_constant": update_constant}
     needs_model = any(line.command is None for line in lines)        # commands alone need no sentence model
     interpreter = _interpreter(environments[0].types, model) if needs_model else None
     out.mkdir(parents=True, exist_ok=True)
     progress = _progress(out / PROGRESS_NAME, header, resume, report_console(json_path))
-    run = _Run(lines, out, json_path, prompts, profile, progress, report_console(json_path), model)
+    run = _Run(lines, out, json_path, prompts, profile, progress, report_console(json_path), model,
+               (updater.name, update_constant))
     try:
         for i, e in enumerate(environments):
             run.environment(i, e, interpreter, theta0, load_environment)
@@ -168,8 +174,9 @@ def _interpreter(types, model):
 class _Run:
     """The replay as it goes: the steps finished per environment, printed and recorded as they end."""
 
-    def __init__(self, lines, out: Path, json_path, prompts, profile, progress, say, model=None):
+    def __init__(self, lines, out: Path, json_path, prompts, profile, progress, say, model=None, updater=(None, None)):
         self.lines, self.out, self.json_path, self.model = lines, out, json_path, model
+        self.updater, self.update_constant = updater
         self.prompts, self.profile, self.progress, self.say = prompts, profile, progress, say
         self.sessions: list = []
         self.steps: list[list] = []
@@ -186,7 +193,8 @@ class _Run:
 
         restorer = Restorer([d for d in self.progress.done if d["run"] == i], trial_runner)
         session = Session(e, out=self.out, model=self.model, interpreter=interpreter, theta=theta0,
-                          runner=restorer, draw=False, loader=loader, picture_tag=picture_tag(self.prompts))
+                          runner=restorer, draw=False, loader=loader, picture_tag=picture_tag(self.prompts),
+                          updater=self.updater, update_constant=self.update_constant)
         self.sessions.append(session)
         self.steps.append([])
         self.say.print(f"[bold]Environment {shown(e.name)}[/]  ({shown(e.source)})", soft_wrap=True)
@@ -209,7 +217,7 @@ class _Run:
                 self.say.print(f"[yellow]note:[/] {write_failed('progress file', self.progress.path, exc)}")
         self.steps[i].append(step)                  # counted once it is kept
         if not restored:
-            _replay_line(self.say, step, len(self.steps[i]), self.total, self.sessions[i].environments)
+            _replay_line(self.say, step, len(self.steps[i]), self.total, self.sessions[i])
 
     def records(self, pictures=None) -> list[dict]:
         from ..replay import trial_record
@@ -279,9 +287,11 @@ class _Run:
             self.say.print(f"record    {shown(self.json_path, None)}", soft_wrap=True)
 
 
-def _replay_line(say, step, k: int, total: int, environments) -> None:
+def _replay_line(say, step, k: int, total: int, session) -> None:
+    from ..outcome import session_lines
     from ..terminal import shown
 
+    environments = session.environments
     trial, e = step.trial, step.trial.episode
     where = "" if trial.environment == next(iter(environments)) else f" (Trial {trial.number} in {shown(trial.environment)})"
     gamma = "  ".join(f"{shown(t)}={g:.4g}" for t, g in trial.gamma.items())
@@ -296,3 +306,5 @@ def _replay_line(say, step, k: int, total: int, environments) -> None:
         f"min clearance {clear} · violations {e.barrier_violations}",
         soft_wrap=True,
     )
+    for line in session_lines(session, trial.outcome):
+        say.print(f"    {shown(line, None)}", soft_wrap=True)

@@ -56,7 +56,9 @@ from .nouns import ASK_SIMILARITY, MAP_SIMILARITY, NounMatcher
 from .polarity import Polarity, polarity
 from .reading import CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading
 from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, correct_spelling, strip_negation
-from .updater import MODES, update_theta
+from .updater import (
+    DEFAULT_UPDATER, MODES, UPDATER_NAMES, AdaptiveStep, Update, Updater, get_updater, update_theta,
+)
 
 __all__ = [
     "ASK_SIMILARITY", "CLASSES", "CONFIDENCE_THRESHOLD", "MAP_SIMILARITY", "MARGIN_THRESHOLD", "MARKER_OF_CLASS",
@@ -65,4 +67,5 @@ __all__ = [
     "Unit", "check_prompt", "correct_spelling", "data_path", "default_model_path", "example_words", "features",
     "find_mentions", "load_embedder", "load_examples", "parse_marker", "polarity", "polarity_votes",
     "split_units", "strip_negation", "update_theta", "_CLASSIFIERS", "_example_embeddings",
+    "AdaptiveStep", "DEFAULT_UPDATER", "UPDATER_NAMES", "Update", "Updater", "get_updater",
 ]

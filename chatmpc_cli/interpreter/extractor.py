@@ -20,7 +20,7 @@ from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
 from .text import check_prompt, correct_spelling, strip_negation
-from .updater import update_theta
+from .updater import Updater, UpdateState, get_updater
 
 _WISH = [CLASSES.index("away"), CLASSES.index("closer")]
 
@@ -206,20 +206,24 @@ class Interpreter:
         prompt: str,
         theta: Mapping[str, float],
         update_constant: Mapping[str, float],
-        mode: str = "multiplicative",
+        mode: "str | Updater" = "multiplicative",
         gamma_min: float = GAMMA_MIN,
+        state: UpdateState | None = None,
     ) -> Interpretation:
         """f_up(f_int(prompt), theta): one step of the personalization loop.  ``gamma_after``
-        applies the reading; when the intent carries a question, it waits for a yes."""
+        applies the reading; when the intent carries a question, it waits for a yes.
+        ``mode`` is an updater or its name (updater.py); ``state`` is the updater's
+        state before this step (the adaptive rule's per-type steps)."""
         missing = [t for t in self.types if t not in theta or t not in update_constant]
         if missing:
             raise ValueError(f"no gamma or update constant for type {missing[0]!r}")
         intent = self.extract(prompt)
         before = {t: float(theta[t]) for t in self.types}
-        after, bound_notes = update_theta(before, intent.marker, update_constant, mode, gamma_min)
+        after, new_state, bound_notes = get_updater(mode).update(before, intent.marker, update_constant, state,
+                                                                 gamma_min)
         note = "; ".join([intent.note] + bound_notes) if bound_notes else intent.note
         return Interpretation(intent.prompt, dict(intent.marker), before, after, note, intent.confidence,
-                              intent.alternatives, intent.question)
+                              intent.alternatives, intent.question, new_state, dict(state or {}))
 
 
 def _borrowed(previous: np.ndarray, how: str, previous_comparative: str | None) -> np.ndarray:
