@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import example, given, strategies as st
 
 from chatmpc_cli.interpreter import update_theta
 
@@ -152,6 +152,7 @@ def test_adaptive_keeps_one_state_per_type():
 
 
 @given(st.floats(min_value=-4.0, max_value=-0.1), st.floats(min_value=0.05, max_value=0.5))
+@example(-0.1, 0.21)      # a band the paper's rule reaches only through the clamp at GAMMA_MAX
 def test_adaptive_reaches_any_band_of_a_monotone_response_and_paper_need_not(centre, width):
     """A monotone response c(gamma) = -log(gamma) and a user who says -1 below the band
     and +1 above it: adaptive's bisection gets in; the paper's rule only visits 0.4 * 2**k."""
@@ -171,7 +172,9 @@ def test_adaptive_reaches_any_band_of_a_monotone_response_and_paper_need_not(cen
 
     steps = reach("adaptive")
     assert steps is not None and steps <= 20
-    on_grid = any(low <= -math.log(0.4 * 2.0**k) <= high for k in range(-6, 2))
+    # the paper's rule visits 0.4 * 2**k, clamped to the bounds (0.4 -> 0.8 -> 1.0)
+    grid = {min(max(0.4 * 2.0**k, GAMMA_MIN), GAMMA_MAX) for k in range(-8, 3)}
+    on_grid = any(low <= -math.log(g) <= high for g in grid)
     if not on_grid:
         assert reach("paper") is None
 
