@@ -59,12 +59,18 @@ class ClarabelSubproblem:
             settings = self.settings[soft] = clarabel.DefaultSettings()
             settings.verbose = False
             settings.presolve_enable = False                    # keeps the data updatable
+            # no equilibration: its scaling is computed from the data a solver is set up
+            # with and kept through updates, so an answer would depend on which problem
+            # set the solver up (an earlier step, an earlier episode); these data are
+            # well scaled, and Clarabel takes as many iterations without it
+            settings.equilibrate_enable = False
             # refinement doubles the time of these small, well-scaled systems; the
             # softened problem keeps it, since its slack must be accurate
             settings.iterative_refinement_enable = soft
             for name, value in CLARABEL_TOLERANCES.items():
                 setattr(settings, name, value)
         self._patterns: dict[tuple, _Pattern] = {}
+        self._cost_matrices: dict[int, object] = {}
         self._fixed_entries()
         weights = np.concatenate([np.tile(pred.R, N), pred.state_weights().reshape(-1)])
         self.P_diag = 2.0 * weights
@@ -148,7 +154,11 @@ class ClarabelSubproblem:
         return z[: 2 * self.N].reshape(self.N, 2), (z[self.n :] if soft else None)
 
     def _setup(self, steps, soft: bool, values, b_rows, b_dynamics) -> "_Pattern":
-        """A Clarabel solver for this pattern, and where the barrier rows' values go in its data."""
+        """A Clarabel solver for this pattern, and where the barrier rows' values go in its data.
+
+        A is assembled in CSC form directly (entries sorted by column, then row):
+        scipy's conversions from triplets cost more than Clarabel's own setup.
+        """
         N, C = self.N, len(steps)
         n, extra = self.n + (C if soft else 0), (C if soft else 0)
         fr, fc, fv = self.fixed
@@ -159,19 +169,27 @@ class ClarabelSubproblem:
             fv = np.concatenate([fv, -np.ones(C)])
         r, c = np.concatenate([fr, rr]), np.concatenate([fc, rc])
         m = 8 * N + extra + 4 * C
-        index = sp.csc_matrix((np.arange(len(r), dtype=float) + 1, (r, c)), shape=(m, n))
-        index.sort_indices()
-        order = index.data.astype(int) - 1                       # CSC entry k holds assembly entry order[k]
-        A = sp.csc_matrix((np.concatenate([fv, values])[order], index.indices, index.indptr), shape=(m, n))
+        order = np.argsort(c * m + r, kind="stable")             # CSC entry k holds assembly entry order[k]
+        indptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(c, minlength=n), out=indptr[1:])
+        A = sp.csc_matrix((np.concatenate([fv, values])[order], r[order], indptr), shape=(m, n))
         slots = np.empty(len(order), int)
         slots[order] = np.arange(len(order))
         b = np.concatenate([np.zeros(4 * N), self.b_box, np.zeros(extra), b_rows])
         b[:4] = b_dynamics
         q = np.concatenate([self.q_fixed, np.full(extra, SLACK_PENALTY)])
-        P = sp.diags(np.concatenate([self.P_diag, np.zeros(extra)]), format="csc")
-        solver = self._clarabel.DefaultSolver(P, q, A, b, self._cones(C, soft), self.settings[soft])
+        solver = self._clarabel.DefaultSolver(self._cost_matrix(extra), q, A, b, self._cones(C, soft),
+                                              self.settings[soft])
         b_slots = np.concatenate([np.arange(4), 8 * N + extra + np.arange(4 * C)])
         return _Pattern(solver, slots[len(fv):], b_slots)
+
+    def _cost_matrix(self, extra: int):
+        """P: the diagonal weights on [U; X], nothing on the slacks (one matrix per slack count)."""
+        if extra not in self._cost_matrices:
+            n = self.n
+            indptr = np.concatenate([np.arange(n + 1), np.full(extra, n)])
+            self._cost_matrices[extra] = sp.csc_matrix((self.P_diag, np.arange(n), indptr), shape=(n + extra,) * 2)
+        return self._cost_matrices[extra]
 
     def check(self, x: np.ndarray) -> None:
         """Solve the relaxed problem at x twice, set up and then updated: the data must be finite,
