@@ -1,6 +1,7 @@
 """Controller speed as the room fills up: random clutter, ours against IPOPT.
 
     python benchmarks/scale.py [--quick] [--seeds 3] [--json PATH] [--plot PATH]
+                               [--J 2,5] [--N 8,16] [--compare before:newton=False]
 
 Every cell of the grid J obstacles x horizon N (J in 2, 5, 10, 20, 40 and N in
 8, 16, 32; ``--quick``: J in 2, 5 and N = 8, one seed) is measured on
@@ -21,11 +22,16 @@ the p90s, the first episode's median / p90 / max, and the largest step of
 either episode of ours as a multiple of IPOPT's median.  The closed loops are
 compared: positions within 1e-3 at every step, the same number of steps, no
 barrier violation on either side; any difference is listed under the table.
+
+``--compare LABEL:KEY=VALUE,...`` also runs controllers of ours built with
+other keyword arguments on the same environments, in the same run (each its
+first episode before IPOPT's, its second after), and prints a table for each.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import sys
 import time
@@ -84,46 +90,60 @@ def _timed(controller, clock):
     return controller
 
 
-def run_environment(env, clock=None) -> dict:
+def run_environment(env, clock=None, variants=None) -> dict:
     """Both controllers built once; ours first (fresh), IPOPT, ours again.
 
     With ``clock`` (time.thread_time) both are timed on it instead of the wall clock.
+    ``variants``: label -> keyword arguments of further controllers of ours, run the same way
+    (each its first episode before IPOPT, its second after) for a comparison in the same run.
     """
     from reference_casadi import ReferenceController, barrier_violations, run_reference_episode
 
     from chatmpc_cli.controller import Controller
-    from chatmpc_cli.episode import run_episode
 
     gamma = {"obstacle": GAMMA}
     gamma_vec = env.gamma_vector(gamma)
     reference = ReferenceController(env)
-    t0 = time.perf_counter()
-    ours = Controller(env)
-    build = time.perf_counter() - t0
     if clock is not None:
         reference.clock = clock
-        _timed(ours, clock)
-    first = run_episode(env, gamma, controller=ours)
-    first_seconds = list(getattr(ours, "clock_seconds", first.step_seconds))
+    controllers, out = {}, {}
+    for label, kwargs in {"ours": {}, **(variants or {})}.items():
+        t0 = time.perf_counter()
+        controllers[label] = Controller(env, **kwargs)
+        out[label] = {"build_seconds": time.perf_counter() - t0, "differences": []}
+        if clock is not None:
+            _timed(controllers[label], clock)
+    episodes = {}
+    for label, controller in controllers.items():
+        episodes[label, "first"] = _episode(env, gamma, controller)
     ref = run_reference_episode(env, gamma, controller=reference)
-    if clock is not None:
-        ours.clock_seconds.clear()
-    second = run_episode(env, gamma, controller=ours)
-    second_seconds = list(getattr(ours, "clock_seconds", second.step_seconds))
-    out = {"build_seconds": build, "ipopt": ref["step_seconds"], "ipopt_steps": ref["steps"],
-           "ipopt_violations": ref["barrier_violations"], "differences": [],
-           "stuck": [] if ref["reached_goal"] or first.reached_goal else [env.name]}
-    for label, episode, seconds in (("first", first, first_seconds), ("ours", second, second_seconds)):
-        out[label] = np.asarray(seconds)
-        out[f"{label}_iterations"] = episode.iterations
+    for label, controller in controllers.items():
+        episodes[label, "ours"] = _episode(env, gamma, controller)
+    for (label, which), (episode, seconds) in episodes.items():
+        side = out[label]
+        side[which] = np.asarray(seconds)
+        side[f"{which}_iterations"] = episode.iterations
         converged = getattr(episode, "converged", None)          # None: a controller that does not say
-        out[f"{label}_unconverged"] = None if converged is None else int(np.sum(~np.asarray(converged)))
+        side[f"{which}_unconverged"] = None if converged is None else int(np.sum(~np.asarray(converged)))
         note = _compare(episode, ref, barrier_violations(env, episode.states, gamma_vec))
         if note:
-            out["differences"].append(f"{env.name}, {label} episode: {note}")
-    if ref["barrier_violations"]:
-        out["differences"].append(f"{env.name}: IPOPT {ref['barrier_violations']} violations")
+            side["differences"].append(f"{env.name}, {which} episode: {note}")
+    for side in out.values():
+        side.update({"ipopt": ref["step_seconds"], "ipopt_steps": ref["steps"],
+                     "stuck": [] if ref["reached_goal"] or episodes["ours", "first"][0].reached_goal else [env.name]})
+        if ref["barrier_violations"]:
+            side["differences"].append(f"{env.name}: IPOPT {ref['barrier_violations']} violations")
     return out
+
+
+def _episode(env, gamma, controller):
+    """One episode and the times of its steps (on the benchmark's clock when it has one)."""
+    from chatmpc_cli.episode import run_episode
+
+    if hasattr(controller, "clock_seconds"):
+        controller.clock_seconds.clear()
+    episode = run_episode(env, gamma, controller=controller)
+    return episode, list(getattr(controller, "clock_seconds", episode.step_seconds))
 
 
 def _compare(episode, ref: dict, violations: int) -> str:
@@ -149,8 +169,16 @@ def _stats(seconds) -> dict:
             "steps": int(ms.size)}
 
 
-def run_cell(J: int, N: int, seeds: int, clock=None) -> dict:
-    runs = [run_environment(clutter(J, N, seed), clock) for seed in range(seeds)]
+def run_cell(J: int, N: int, seeds: int, clock=None, variants=None) -> dict:
+    """The cell's figures for ours; under "variants", the same for each variant, on the same runs."""
+    runs = [run_environment(clutter(J, N, seed), clock, variants) for seed in range(seeds)]
+    cell = _cell(J, N, seeds, [r["ours"] for r in runs])
+    if variants:
+        cell["variants"] = {label: _cell(J, N, seeds, [r[label] for r in runs]) for label in variants}
+    return cell
+
+
+def _cell(J: int, N: int, seeds: int, runs: list[dict]) -> dict:
     cell = {"J": J, "N": N, "seeds": seeds}
     for key in ("ours", "first", "ipopt"):
         cell[key] = _stats([r[key] for r in runs])
@@ -162,6 +190,7 @@ def run_cell(J: int, N: int, seeds: int, clock=None) -> dict:
     cell["worst_over_ipopt_median"] = max(ours["max"], first["max"]) / ipopt["median"]
     iterations = np.concatenate([r[k] for r in runs for k in ("first_iterations", "ours_iterations")])
     cell["scp_iterations_max"] = int(iterations.max())
+    cell["scp_iterations_mean"] = float(iterations.mean())
     counts = [r[k] for r in runs for k in ("first_unconverged", "ours_unconverged")]
     cell["unconverged_steps"] = None if None in counts else sum(counts)
     cell["stuck"] = [name for r in runs for name in r["stuck"]]
@@ -176,14 +205,14 @@ def meets_targets(cell: dict) -> bool:
             and cell["worst_over_ipopt_median"] <= 2.0 and not cell["differences"])
 
 
-def print_table(report: dict) -> None:
+def print_table(report: dict, label: str = "ours") -> None:
     from rich.console import Console
     from rich.table import Table
 
     console = Console() if sys.stdout.isatty() else Console(width=200)
-    table = Table(title="ms per step on random clutter: ours (second episode), first episode, IPOPT")
+    table = Table(title=f"ms per step on random clutter: {label} (second episode), first episode, IPOPT")
     for column in ("J", "N", "steps", "ours med/p90/max", "IPOPT med/p90/max", "ratio med", "ratio p90",
-                   "first med/p90/max", "first ratio med/p90", "worst / IPOPT med", "SCP it max",
+                   "first med/p90/max", "first ratio med/p90", "worst / IPOPT med", "SCP it mean/max",
                    "cap", "build ms", "targets"):
         table.add_column(column, justify="right")
     for c in report["cells"]:
@@ -195,7 +224,7 @@ def print_table(report: dict) -> None:
             f"{c['ratio_median']:.3f}", f"{c['ratio_p90']:.3f}",
             f"{f['median']:.2f}/{f['p90']:.2f}/{f['max']:.1f}",
             f"{c['first_ratio_median']:.3f}/{c['first_ratio_p90']:.3f}",
-            f"{c['worst_over_ipopt_median']:.2f}", str(c["scp_iterations_max"]),
+            f"{c['worst_over_ipopt_median']:.2f}", f"{c.get('scp_iterations_mean', 0):.2f}/{c['scp_iterations_max']}",
             "-" if c["unconverged_steps"] is None else str(c["unconverged_steps"]),
             f"{c['build_ms_max']:.0f}",
             "[green]met[/]" if meets_targets(c) else "[red]missed[/]",
@@ -263,6 +292,49 @@ def plot(report: dict, path: Path) -> Path:
     return path
 
 
+def variant_reports(report: dict) -> dict:
+    """label -> a report of the same form for each compared variant."""
+    labels = report["cells"][0].get("variants", {}) if report["cells"] else {}
+    return {label: {**report, "cells": [c["variants"][label] for c in report["cells"]]} for label in labels}
+
+
+def _variant(text: str) -> tuple[str, dict]:
+    """LABEL:KEY=VALUE,KEY=VALUE -> (LABEL, {KEY: VALUE}); values are Python literals."""
+    label, _, settings = text.partition(":")
+    if not label or not settings:
+        raise argparse.ArgumentTypeError(f"expected LABEL:KEY=VALUE[,KEY=VALUE], got {text!r}")
+    kwargs = {}
+    for item in settings.split(","):
+        key, _, value = item.partition("=")
+        try:
+            kwargs[key.strip()] = ast.literal_eval(value.strip())
+        except (ValueError, SyntaxError):
+            raise argparse.ArgumentTypeError(f"{item!r}: the value must be a Python literal") from None
+    return label, kwargs
+
+
+def _unknown_settings(variants: dict) -> str:
+    """What is wrong with the variants' keyword arguments for Controller, or ''."""
+    import inspect
+
+    from chatmpc_cli.controller import Controller
+
+    signature = inspect.signature(Controller)
+    for label, kwargs in variants.items():
+        try:
+            signature.bind(None, **kwargs)
+        except TypeError as exc:
+            return f"--compare {label}: {exc}"
+    return ""
+
+
+def _numbers(text: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}") from None
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="J in 2, 5 and N = 8, one seed")
@@ -273,6 +345,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
                     help="time steps on the wall clock (default) or on the CPU time of the thread that runs them, "
                          "which other processes on a busy machine disturb less")
+    ap.add_argument("--J", type=_numbers, help="obstacle counts, comma-separated (default 2,5,10,20,40)")
+    ap.add_argument("--N", type=_numbers, help="horizons, comma-separated (default 8,16,32)")
+    ap.add_argument("--compare", type=_variant, action="append", default=[], metavar="LABEL:KEY=VALUE,...",
+                    help="also run a controller built with these keyword arguments (e.g. before:newton=False) "
+                         "on the same environments, in the same run; repeatable")
     args = ap.parse_args(argv)
     try:
         import casadi  # noqa: F401
@@ -280,15 +357,24 @@ def main(argv: list[str] | None = None) -> int:
         print("the reference needs CasADi: pip install '.[bench]'", file=sys.stderr)
         return 2
     seeds = args.seeds or (1 if args.quick else 3)
-    grid = [(J, N) for N in ((8,) if args.quick else GRID_N) for J in ((2, 5) if args.quick else GRID_J)]
+    Ns = args.N or ((8,) if args.quick else GRID_N)
+    Js = args.J or ((2, 5) if args.quick else GRID_J)
+    grid = [(J, N) for N in Ns for J in Js]
     clock = time.thread_time if args.clock == "cpu" else None
-    run_environment(clutter(3, 8, -1))      # untimed: the process's first calls (imports, caches) stay out
+    variants = dict(args.compare)
+    problem = _unknown_settings(variants)
+    if problem:
+        ap.error(problem)
+    run_environment(clutter(3, 8, -1), None, variants)   # untimed: the process's first calls stay out
     t0 = time.perf_counter()
-    cells = [run_cell(J, N, seeds, clock) for J, N in grid]
+    cells = [run_cell(J, N, seeds, clock, variants) for J, N in grid]
     report = {"seeds": seeds, "clock": args.clock, "cells": cells, "wall_seconds": time.perf_counter() - t0}
-    print_table(report)
-    if args.markdown:
-        print(markdown_table(report))
+    if variants:
+        report["variants"] = variants
+    for label, sub in {"ours": report, **variant_reports(report)}.items():
+        print_table(sub, label)
+        if args.markdown:
+            print(markdown_table(sub))
     print(f"plot: {plot(report, args.plot)}; {report['wall_seconds']:.0f} s")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
