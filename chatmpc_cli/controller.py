@@ -14,7 +14,10 @@ a fixed point is a KKT point of the exact problem.
 
 A step (see the README's "Controller speed"):
 
-1. warm start: the previous plan shifted by one step;
+1. warm start: the previous plan shifted by one step; Newton's method on the
+   exact problem's KKT conditions, from it and the last plan's active rows
+   (refinement.py, newton.py), is most often the answer already, and a
+   verified strict local minimum when it is;
 2. SCP iterations, each solving the subproblem of the working set of rows
    (those active in the last plan) linearized around the current plan;
 3. working-set growth: a row left out must come out strictly inactive in the
@@ -23,7 +26,9 @@ A step (see the README's "Controller speed"):
    exact; with active rows, once the direction from each row's obstacle to its
    position no longer turns, the linearization is exact there and the plan is a
    KKT point of the exact problem.  Between iterations the linearization
-   directions are extrapolated (Anderson acceleration);
+   directions are extrapolated (Anderson acceleration), and near convergence
+   Newton's method is tried from the iterate's active rows, which converges
+   quadratically where the SCP converges linearly;
 5. violation accounting: when no safe plan exists the rows are softened (exact
    L1 penalty), and the exact shortfall of the returned plan is reported;
 6. next working set: the rows close to active now, one step earlier.
@@ -39,14 +44,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .environment import ConfigError, Environment
+from .newton import NewtonKKT
+from .plan import VIOLATION_TOLERANCE, Outcome, Plan, safest, shifted, violation
 from .prediction import prediction
+from .refinement import Refinement
 from .subproblem import Anderson, Geometry, wrap
 from .theta import gamma_problem
 
-# A barrier row counts as violated when the plan misses it by more than this, in
-# units of h (m^2): well above the solver's accuracy (about 1e-8), far below
-# anything visible (1e-5 m^2 is about 1e-5 m of distance at R = 0.5).
-VIOLATION_TOLERANCE = 1e-5
+__all__ = ["VIOLATION_TOLERANCE", "Controller", "StepResult", "check_gamma"]
+
 # A row left out of the working set must have at least this residual (units of h).
 ACTIVE_MARGIN = 1e-5
 # A cone is active when its residual is at most this (metres; the solver's accuracy is about 1e-8).
@@ -79,28 +85,6 @@ class StepResult:
     converged: bool          # False when the step stopped on the iteration cap or a solver failure
 
 
-@dataclass(frozen=True)
-class _Outcome:
-    """How the SCP iterations of a step ended."""
-
-    plan: "_Plan"
-    iterations: int
-    converged: bool          # stopped on a convergence test (not on the cap or a solver failure)
-
-
-@dataclass(frozen=True)
-class _Plan:
-    """A candidate plan and its exact barrier residuals."""
-
-    U: np.ndarray            # (N, 2)
-    X: np.ndarray            # (N, 4)
-    residual: np.ndarray     # h_j(p(k+i+1)) - (1 - gamma_j) h_j(p(k+i)), (N, J)
-
-    @property
-    def P(self) -> np.ndarray:
-        return self.X[:, :2]
-
-
 def check_gamma(gamma: np.ndarray, names=None) -> np.ndarray:
     """Barrier rates must lie in theta's bounds (see chatmpc_cli.theta)."""
     gamma = np.asarray(gamma, dtype=float)
@@ -122,8 +106,9 @@ class Controller:
     """
 
     def __init__(self, env: Environment, tolerance: float = NORMAL_TOLERANCE, max_iterations: int = 20,
-                 backend: str = "direct"):
-        """tolerance: the convergence test's turn (radians); max_iterations: the SCP iteration cap."""
+                 backend: str = "direct", newton: bool = True):
+        """tolerance: the convergence test's turn (radians); max_iterations: the SCP iteration cap;
+        newton: try Newton's method on the exact KKT conditions (newton.py) before and between SCP iterations."""
         if backend not in ("direct", "cvxpy"):
             raise ValueError(f"unknown backend {backend!r}")
         self.env = env
@@ -137,6 +122,8 @@ class Controller:
         self.J = len(self.centers)
         self.M = (self.N - 1) * self.J                                          # rows i = 1..N-1
         self._finite = self.pred.finite
+        self.refinement = (Refinement(NewtonKKT(self.pred, self.centers, self.margins), self._plan, self.pred.cost)
+                           if newton and self._finite else None)
         self.subproblem = self._subproblem(backend)
         self.backend = self.subproblem.backend          # "cvxpy" also when the direct path fell back
         self.reset()
@@ -161,6 +148,8 @@ class Controller:
         """Forget the warm start (call between episodes)."""
         self._previous_U: np.ndarray | None = None
         self._working = np.zeros((self.N, self.J), bool)                  # rows (i, j); i = 0 unused
+        if self.refinement is not None:
+            self.refinement.reset()
 
     def predict(self, x: np.ndarray, U: np.ndarray) -> np.ndarray:
         """Predicted states x(k+1..k+N) (N, 4) under inputs U (N, 2)."""
@@ -174,12 +163,19 @@ class Controller:
         geometry = Geometry(self.centers, self.margins, np.asarray(gamma, float), x[:2])
         # an overflowing prediction (warned about at construction) fails every step, without more warnings
         with np.errstate(over="ignore", invalid="ignore") if not self._finite else nullcontext():
-            outcome = self._scp(x, geometry, self._plan(x, geometry, self._warm_start(U_init)))
+            warm = self._plan(x, geometry, self._warm_start(U_init))
+            outcome = None
+            if self.refinement is not None and U_init is None:
+                outcome = self.refinement.from_last_active_set(x, geometry, warm)
+            if outcome is None:
+                outcome = self._scp(x, geometry, warm)
         plan = outcome.plan
         self._next_working_set(plan)
+        if self.refinement is not None:
+            self.refinement.remember(outcome)
         return StepResult(
             u=plan.U[0].copy(), U=plan.U, X=plan.X, cost=self.pred.cost(plan.X, plan.U),
-            violation=self._violation(outcome), iterations=outcome.iterations,
+            violation=violation(plan), iterations=outcome.iterations,
             seconds=time.perf_counter() - t0, converged=outcome.converged,
         )
 
@@ -191,11 +187,11 @@ class Controller:
             U_init = np.vstack([self._previous_U[1:], self._previous_U[-1:]])
         return np.clip(np.asarray(U_init, float), -self.u_max, self.u_max)
 
-    def _plan(self, x: np.ndarray, geometry: Geometry, U: np.ndarray) -> _Plan:
+    def _plan(self, x: np.ndarray, geometry: Geometry, U: np.ndarray) -> Plan:
         X = self.pred.states(x, U)
-        return _Plan(U=U, X=X, residual=geometry.residual(geometry.h(X[:, :2])))
+        return Plan(U=U, X=X, residual=geometry.residual(geometry.h(X[:, :2])))
 
-    def _scp(self, x, geometry: Geometry, warm: _Plan) -> _Outcome:
+    def _scp(self, x, geometry: Geometry, warm: Plan) -> Outcome:
         """SCP iterations from the warm start, the working set growing when rows come out late.
 
         The plain step linearizes along the last checked plan (the warm start
@@ -207,11 +203,11 @@ class Controller:
         working, soft, rounds, base, accepted = self._working.copy(), False, 0, warm, None
         ri, rj = np.nonzero(working)
         plain = angle = geometry.angles(ri, rj, base.P)
-        acceleration = Anderson()
+        acceleration, tried = Anderson(), set()
         for iteration in range(1, self.max_iterations + 1):
             U, soft, angle, rows = self._solve(x, geometry, ri, rj, angle, plain, soft)
             if U is None:                                    # no answer at all (numerical failure)
-                return _Outcome(_safest(accepted, warm), iteration, False)
+                return Outcome(safest(accepted, warm), iteration, False)
             new = self._plan(x, geometry, U)
             late = self._late_rows(new, working)
             if late.any():                                   # working-set growth, then again
@@ -223,10 +219,15 @@ class Controller:
                 continue
             accepted = base = new
             plain = angle + wrap(geometry.angles(ri, rj, new.P) - angle)
-            if self._converged(geometry, rows, new, plain - angle):
-                return _Outcome(new, iteration, True)
+            cone = geometry.cone_residual(rows, new.P) <= CONE_ACTIVE if len(rows) else np.zeros(0, bool)
+            if self._converged(rows, cone, plain - angle):
+                return Outcome(new, iteration, True)
+            if self.refinement is not None:
+                refined = self.refinement.from_iterate(x, geometry, new, rows, cone, plain - angle, tried, iteration)
+                if refined is not None:
+                    return refined
             angle = acceleration.next(angle, plain)
-        return _Outcome(_safest(accepted, warm), self.max_iterations, False)      # the iteration cap
+        return Outcome(safest(accepted, warm), self.max_iterations, False)      # the iteration cap
 
     def _solve(self, x, geometry: Geometry, ri, rj, angle, plain, soft: bool):
         """The subproblem's inputs: (U or None, softened, the angles used, the rows).
@@ -250,7 +251,7 @@ class Controller:
         U, slack = solution
         return U, bool(len(slack) and np.max(slack) > SLACK_ZERO), plain, rows
 
-    def _grown(self, working: np.ndarray, plan: _Plan, rounds: int) -> np.ndarray:
+    def _grown(self, working: np.ndarray, plan: Plan, rounds: int) -> np.ndarray:
         """The working set after a late round: with every row close to active in the plan, or,
         after a few rounds (the plan running into one obstacle after another), every row."""
         if rounds >= GROWTH_ROUNDS:
@@ -260,13 +261,13 @@ class Controller:
         grown[0] = False
         return grown
 
-    def _late_rows(self, plan: _Plan, working: np.ndarray) -> np.ndarray:
+    def _late_rows(self, plan: Plan, working: np.ndarray) -> np.ndarray:
         """Rows outside the working set that are not strictly inactive in the exact problem."""
         late = (plan.residual <= ACTIVE_MARGIN) & ~working
         late[0] = False                                      # i = 0 involves no input
         return late
 
-    def _converged(self, geometry: Geometry, rows, new: _Plan, turn: np.ndarray) -> bool:
+    def _converged(self, rows, active: np.ndarray, turn: np.ndarray) -> bool:
         """Is the new plan a KKT point of the exact problem?
 
         The subproblem differs from the exact problem only in the working rows'
@@ -279,36 +280,12 @@ class Controller:
         """
         if not len(rows):
             return True
-        active = geometry.cone_residual(rows, new.P) <= CONE_ACTIVE
         return not active.any() or bool(np.max(np.abs(turn[active])) <= self.tolerance)
 
-    @staticmethod
-    def _violation(outcome: _Outcome) -> float:
-        """The plan's largest exact barrier shortfall, rows i = 0 included (units of h)."""
-        return _violation(outcome.plan)
-
-    def _next_working_set(self, plan: _Plan) -> None:
+    def _next_working_set(self, plan: Plan) -> None:
         """The next step starts from this plan and with its rows close to active, one step earlier.
 
         The last horizon step's rows are kept there too, as the last input is repeated.
         """
         self._previous_U = plan.U
-        close = plan.residual <= WORKING_MARGIN
-        self._working = np.zeros_like(close)
-        self._working[1:-1] = close[2:]
-        self._working[-1] |= close[-1]
-
-
-def _violation(plan: _Plan) -> float:
-    """Largest exact barrier shortfall (units of h); inf when the plan is not even finite."""
-    worst = float(np.min(plan.residual, initial=0.0))
-    return max(0.0, -worst) if np.isfinite(worst) else np.inf
-
-
-def _safest(*plans: _Plan | None) -> _Plan:
-    """The first candidate that keeps the barrier, or else the one that misses it least."""
-    candidates = [plan for plan in plans if plan is not None]
-    for plan in candidates:
-        if _violation(plan) <= VIOLATION_TOLERANCE:
-            return plan
-    return min(candidates, key=_violation)
+        self._working = shifted(plan.residual <= WORKING_MARGIN)

@@ -66,7 +66,7 @@ class Geometry:
     """Obstacles and per-step barrier rates: h, the exact residuals, the linearized rows."""
 
     def __init__(self, centers: np.ndarray, margins: np.ndarray, gamma: np.ndarray, p0: np.ndarray):
-        self.centers, self.margins = centers, margins
+        self.centers, self.margins, self.gamma = centers, margins, gamma
         self.one_minus_gamma = 1.0 - gamma
         self.sqrt_one_minus_gamma = np.sqrt(self.one_minus_gamma)
         self.radius_term = np.sqrt(gamma) * margins
