@@ -8,6 +8,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
+from .blas import one_blas_thread
 from .controller import VIOLATION_TOLERANCE, Controller, check_gamma
 from .environment import ConfigError, Environment
 from .plant import Plant
@@ -134,20 +135,21 @@ def run_episode(
     states, inputs, violation, iterations, converged, seconds = [x], [], [], [], [], []
     cost = 0.0
     reached = bool(np.linalg.norm(x - x_goal) < cfg.goal_tolerance)
-    while not reached and len(inputs) < cfg.max_steps:
-        result = controller.step(x, gamma_vec)
-        x = plant.step(x, result.u)
-        err = x - x_goal
-        cost += float(err @ (Qd * err) + result.u @ (Rd * result.u))
-        states.append(x)
-        inputs.append(result.u)
-        violation.append(result.violation)
-        iterations.append(result.iterations)
-        converged.append(result.converged)
-        seconds.append(result.seconds)
-        reached = bool(np.linalg.norm(err) < cfg.goal_tolerance)
-        if progress is not None:
-            progress(len(inputs), cfg.max_steps)
+    with one_blas_thread():
+        while not reached and len(inputs) < cfg.max_steps:
+            result = controller.step(x, gamma_vec)
+            x = plant.step(x, result.u)
+            err = x - x_goal
+            cost += float(err @ (Qd * err) + result.u @ (Rd * result.u))
+            states.append(x)
+            inputs.append(result.u)
+            violation.append(result.violation)
+            iterations.append(result.iterations)
+            converged.append(result.converged)
+            seconds.append(result.seconds)
+            reached = bool(np.linalg.norm(err) < cfg.goal_tolerance)
+            if progress is not None:
+                progress(len(inputs), cfg.max_steps)
 
     states = np.array(states)
     clearance = np.stack([o.clearance(states[:, :2]) for o in env.obstacles], axis=1)
