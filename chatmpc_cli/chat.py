@@ -16,6 +16,7 @@ from typing import Callable, Iterator
 from rich.console import Console
 from rich.markup import escape
 
+from . import outcome
 from . import chat_text
 from .chat_input import CTRL_C, PROMPT, ModelLoader
 from .environment import ConfigError
@@ -80,8 +81,12 @@ class Chat:
             self.show_preview()
 
     def outcome_lines(self, trial) -> list[str]:
-        """Lines about what the trial achieved for the user, printed right after it (none yet)."""
-        return []
+        """For each type the last prompt asked about: how its clearance moved, and whether as asked."""
+        return self._outcome(trial.outcome)
+
+    def _outcome(self, outcomes) -> list[str]:
+        return [shown(line, None) if line.endswith("as asked.") else f"[yellow]{shown(line, None)}[/]"
+                for line in outcome.session_lines(self.session, outcomes)]
 
     def show_pictures(self, trial) -> None:
         from .cli.common import relative
@@ -141,6 +146,8 @@ class Chat:
             self.trial()
         else:
             self.say("  θ unchanged here: no new trial", style="dim")
+            for line in self._outcome(outcome.without_trial(self.session, change)):
+                self.say(f"  {line}")
 
     def model_ready(self) -> bool:
         """Wait for the sentence model, with a spinner; False (and a message) if it cannot load."""

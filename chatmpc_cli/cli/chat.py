@@ -11,8 +11,8 @@ from typing import Optional
 import typer
 
 from ..files import reason
-from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, check_out_file, check_out_folder, console, \
-    err_console, fail, load_env, relative, trial_runner
+from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, MODEL_HELP, UPDATE_CONSTANT_HELP, UPDATE_HELP, check_out_file, \
+    check_out_folder, check_updater, console, err_console, fail, load_env, relative, trial_runner
 
 PICTURE_TIMEOUT = 60.0      # seconds the chat waits at exit for its last pictures
 
@@ -29,6 +29,8 @@ def chat(
     preview: bool = typer.Option(True, "--preview/--no-preview",
                                  help="Draw a small map of the trials in the terminal after each turn "
                                       "(only when the output is a terminal)."),
+    update: Optional[str] = typer.Option(None, "--update", metavar="RULE", help=UPDATE_HELP),
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
 ) -> None:
     """Personalize the controller by chatting: each sentence updates θ and the robot drives again.
 
@@ -37,12 +39,13 @@ def chat(
     """
     from ..terminal import shown
 
+    updater = check_updater(update, update_constant)
     environment = load_env(env)
     profile_path = Path(profile) if profile is not None else Path(out) / "profile.json"
     _check(Path(out), profile_path, model)
     lock = _lock(profile_path)
     try:
-        session, remarks = _open(environment, profile_path, Path(out), model)
+        session, remarks = _open(environment, profile_path, Path(out), model, updater, update_constant)
         for remark in remarks:
             console.print(f"[yellow]note:[/] {shown(remark, 400)}", soft_wrap=True)
         code, loading = _talk(session, Path(out), profile_path, preview)
@@ -83,13 +86,15 @@ def _lock(profile_path: Path):
     return lock
 
 
-def _open(environment, profile_path: Path, out: Path, model: str | None):
+def _open(environment, profile_path: Path, out: Path, model: str | None, updater,
+          update_constant: float | None):
     from ..profile import ProfileError
     from ..session import open_session
 
     try:
         return open_session(environment, profile_path, out=_session_folder(out), model=model,
-                            runner=trial_runner, parallel_pictures=True)
+                            runner=trial_runner, parallel_pictures=True, updater=updater.name,
+                            update_constant=update_constant)
     except ProfileError as exc:
         fail(f"{exc}; the profile was left as it is (use another --profile to start afresh)")
     except OSError as exc:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Mapping, Sequence
 
 CONFIDENCE_THRESHOLD = 0.6   # a reading less likely than this is asked about
@@ -72,11 +72,14 @@ class Interpretation:
     confidence: float = 1.0
     alternatives: tuple[Reading, ...] = ()
     question: str | None = None
+    state: Mapping = field(default_factory=dict)           # the updater's state after this step
+    state_before: Mapping = field(default_factory=dict)    # and before it
 
     def unapplied(self, reason: str) -> "Interpretation":
-        """The reading not applied: theta unchanged, the marker all zeros, the reason in the note."""
+        """The reading not applied: theta and the updater's state unchanged, the marker all
+        zeros, the reason in the note."""
         return replace(self, marker={t: 0 for t in self.marker}, gamma_after=dict(self.gamma_before),
-                       note=f"{self.note}; not applied: {reason}")
+                       note=f"{self.note}; not applied: {reason}", state=dict(self.state_before))
 
     def as_dict(self) -> dict:
         return {
@@ -88,6 +91,7 @@ class Interpretation:
             "confidence": round(self.confidence, 4),
             "alternatives": [a.as_dict() for a in self.alternatives],
             "question": self.question,
+            **({"updater_state": {t: s.to_dict() for t, s in self.state.items()}} if self.state else {}),
         }
 
 
