@@ -46,7 +46,7 @@ NAMED = [
     (["run", "--env", "[/bold]"], 2, "[/bold]: no such environment file"),
     (["run", "--env", "x" * 5000], 2, "cannot be used as an environment file (File name too long)"),
     (["run", "--env", ""], 2, "is a folder"),
-    (["interpret", "--update", "[/bold]"], 2, "--update '[/bold]': expected multiplicative or additive"),
+    (["interpret", "--update", "[/bold]"], 2, "--update '[/bold]': expected paper, additive, adaptive"),
     (["replay", "nowhere.txt"], 2, "nowhere.txt: no such prompt file"),
     (["replay", "p.txt", "--env", "A", "--env", "nowhere"], 2, "nowhere: no such environment file"),
     (["chat", "--env", "A", "--profile", ""], 2, "is a folder"),
