@@ -21,6 +21,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from ..blas import one_blas_thread
+
 HIDDEN = 64
 EPOCHS = 6
 SEEDS = (0, 1, 2)
@@ -29,25 +31,6 @@ SMOOTHING = 0.1           # label smoothing: the grammar's labels are clean, rea
 WEIGHT_DECAY = 1e-3
 _PARAMS = ("ih_f", "hh_f", "bih_f", "bhh_f", "ih_b", "hh_b", "bih_b", "bhh_b", "att_w", "att_b",
            "w1", "b1", "w2", "b2")
-
-
-_CONTROLLER = None
-
-
-def _one_blas_thread():
-    """Small matrix products run on one BLAS thread: on a busy machine, several threads make
-    them ~20x slower."""
-    global _CONTROLLER
-    try:
-        if _CONTROLLER is None:
-            from threadpoolctl import ThreadpoolController
-
-            _CONTROLLER = ThreadpoolController()
-        return _CONTROLLER.limit(limits=1, user_api="blas")
-    except Exception:  # pragma: no cover - threadpoolctl missing or unable to tell
-        import contextlib
-
-        return contextlib.nullcontext()
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -96,7 +79,7 @@ class TokenHead:
         """Class probabilities (rows in CLASSES order) of clauses given their token embeddings."""
         if not len(tokens):
             return np.zeros((0, 3))
-        with _one_blas_thread():
+        with one_blas_thread():   # on a busy machine several threads make these products ~20x slower
             return self._proba(tokens)
 
     def _proba(self, tokens: Sequence[np.ndarray]) -> np.ndarray:
