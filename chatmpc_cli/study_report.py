@@ -55,6 +55,11 @@ def print_summary(console, summary: Sequence[dict], settings) -> None:
         table.add_row(row["update"], row["environment"], str(row["users"]),
                       f"{row['satisfied']} ({100 * row['satisfied_fraction']:.1f} %)", median,
                       str(row["barrier_violations"]), str(row["interpreter_errors"]))
+    # into a file or a pipe the table is printed whole, not cut to 80 columns
+    if not console.is_terminal and console.width < 140:
+        from rich.console import Console
+
+        console = Console(file=console.file, width=140, highlight=False)
     console.print(table)
 
 
