@@ -142,3 +142,13 @@ def test_an_overflowing_dt_falls_back_without_a_traceback(tmp_path):
     result = chatmpc("run", "--env", path, "--out", tmp_path / "out", cwd=tmp_path)
     assert result.returncode == 2 and "Traceback" not in result.stderr + result.stdout
     assert "controller.dt" in result.stderr and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_the_summary_says_how_many_steps_newton_answered_and_the_scp_alone_none():
+    env = load_environment("A")
+    with_newton = run_episode(env, {"vase": 0.4, "toy": 0.4}, Controller(env))
+    scp_alone = run_episode(env, {"vase": 0.4, "toy": 0.4}, Controller(env, newton=False))
+    answered = int(np.sum(with_newton.iterations == 0))
+    assert answered > 0 and np.all(scp_alone.iterations >= 1)
+    assert f"({answered} steps: Newton's method from the warm start)" in _summary_text(env, with_newton)
+    assert "Newton" not in _summary_text(env, scp_alone)

@@ -227,7 +227,9 @@ def summary_table(env, episode, title: str = "Episode"):
             "solve time per step",
             f"median {1e3 * float(np.median(episode.step_seconds)):.2f} ms, "
             f"max {1e3 * float(np.max(episode.step_seconds)):.2f} ms; "
-            f"SCP iterations median {int(np.median(episode.iterations))}",
+            f"SCP iterations median {int(np.median(episode.iterations))}"
+            + (f" ({int(np.sum(episode.iterations == 0))} steps: Newton's method from the warm start)"
+               if np.any(episode.iterations == 0) else ""),
         )
     return table
 
