@@ -150,5 +150,5 @@ def test_the_summary_says_how_many_steps_newton_answered_and_the_scp_alone_none(
     scp_alone = run_episode(env, {"vase": 0.4, "toy": 0.4}, Controller(env, newton=False))
     answered = int(np.sum(with_newton.iterations == 0))
     assert answered > 0 and np.all(scp_alone.iterations >= 1)
-    assert f"({answered} steps: Newton's method from the warm start)" in _summary_text(env, with_newton)
+    assert f"({answered} steps: Newton's method from the warm start)" in " ".join(_summary_text(env, with_newton).split())
     assert "Newton" not in _summary_text(env, scp_alone)
