@@ -54,8 +54,10 @@ def spawn(tree: Path, out: Path, env_name: str):
 
     env = {**os.environ, "PYTHONPATH": str(tree), "MPLBACKEND": "Agg", "PROMPT_TOOLKIT_NO_CPR": "1",
            "TERM": "xterm", "COLUMNS": "120"}
-    return pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", env_name, "--out", str(out)],
-                         cwd=str(out.parent), env=env, encoding="utf-8", timeout=300, dimensions=(50, 120))
+    child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", env_name, "--out", str(out)],
+                          cwd=str(out.parent), env=env, encoding="utf-8", timeout=300, dimensions=(50, 120))
+    child.delaybeforesend = None     # pexpect sleeps 50 ms before each send by default: not the chat's time
+    return child
 
 
 def cpu_seconds(pid: int) -> float | None:

@@ -45,27 +45,44 @@ loaded, never at import time of this package.
 
 from __future__ import annotations
 
-from ..resources import data_path
-from .classifier import _CLASSIFIERS, IntentClassifier, _example_embeddings, features, polarity_votes
-from .clauses import Unit, split_units
-from .embedding import Embedder, ModelError, default_model_path, load_embedder
-from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_examples, parse_marker
-from .extractor import Interpreter
-from .mentions import Mention, find_mentions
-from .nouns import ASK_SIMILARITY, MAP_SIMILARITY, NounMatcher
-from .polarity import Polarity, polarity
-from .reading import CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading
-from .text import MAX_PROMPT_CHARS, PLACEHOLDER, PromptError, check_prompt, correct_spelling, strip_negation
-from .updater import (
-    DEFAULT_UPDATER, MODES, UPDATER_NAMES, AdaptiveStep, Update, Updater, get_updater, update_theta,
-)
+import importlib
 
-__all__ = [
-    "ASK_SIMILARITY", "CLASSES", "CONFIDENCE_THRESHOLD", "MAP_SIMILARITY", "MARGIN_THRESHOLD", "MARKER_OF_CLASS",
-    "MAX_PROMPT_CHARS", "MODES", "PLACEHOLDER", "Clause", "Embedder", "Intent", "IntentClassifier",
-    "Interpretation", "Interpreter", "Mention", "ModelError", "NounMatcher", "Polarity", "PromptError", "Reading",
-    "Unit", "check_prompt", "correct_spelling", "data_path", "default_model_path", "example_words", "features",
-    "find_mentions", "load_embedder", "load_examples", "parse_marker", "polarity", "polarity_votes",
-    "split_units", "strip_negation", "update_theta", "_CLASSIFIERS", "_example_embeddings",
-    "AdaptiveStep", "DEFAULT_UPDATER", "UPDATER_NAMES", "Update", "Updater", "get_updater",
-]
+# polarity is both a module and its function: bound here, the function wins
+# whenever the module is imported (the module is light: regular expressions).
+from .polarity import Polarity, polarity
+
+# Each public name and the module it lives in.  They are imported on first use
+# (PEP 562), so that ``from .interpreter.updater import ...`` or a chat's start,
+# which needs f_up long before f_int, does not load the classifier.
+_WHERE = {
+    "data_path": "..resources",
+    **dict.fromkeys(("_CLASSIFIERS", "IntentClassifier", "_example_embeddings", "features", "polarity_votes"),
+                    ".classifier"),
+    **dict.fromkeys(("Unit", "split_units"), ".clauses"),
+    **dict.fromkeys(("Embedder", "ModelError", "default_model_path", "load_embedder"), ".embedding"),
+    **dict.fromkeys(("CLASSES", "MARKER_OF_CLASS", "example_words", "load_examples", "parse_marker"), ".examples"),
+    "Interpreter": ".extractor",
+    **dict.fromkeys(("Mention", "find_mentions"), ".mentions"),
+    **dict.fromkeys(("ASK_SIMILARITY", "MAP_SIMILARITY", "NounMatcher"), ".nouns"),
+    **dict.fromkeys(("Polarity", "polarity"), ".polarity"),      # bound above
+    **dict.fromkeys(("CONFIDENCE_THRESHOLD", "MARGIN_THRESHOLD", "Clause", "Intent", "Interpretation", "Reading"),
+                    ".reading"),
+    **dict.fromkeys(("MAX_PROMPT_CHARS", "PLACEHOLDER", "PromptError", "check_prompt", "correct_spelling",
+                     "strip_negation"), ".text"),
+    **dict.fromkeys(("DEFAULT_UPDATER", "MODES", "UPDATER_NAMES", "AdaptiveStep", "Update", "Updater", "get_updater",
+                     "update_theta"), ".updater"),
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str):
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))
