@@ -49,7 +49,7 @@ import importlib
 
 # polarity is both a module and its function: bound here, the function wins
 # whenever the module is imported (the module is light: regular expressions).
-from .polarity import Polarity, polarity
+from .polarity import Polarity, polarity  # noqa: F401  (public names, listed in _WHERE)
 
 # Each public name and the module it lives in.  They are imported on first use
 # (PEP 562), so that ``from .interpreter.updater import ...`` or a chat's start,
@@ -73,7 +73,7 @@ _WHERE = {
                      "update_theta"), ".updater"),
 }
 
-__all__ = sorted(_WHERE)
+__all__ = list(_WHERE)  # noqa: PLE0605
 
 
 def __getattr__(name: str):
