@@ -73,7 +73,7 @@ _WHERE = {
                      "update_theta"), ".updater"),
 }
 
-__all__ = list(_WHERE)  # noqa: PLE0605
+__all__ = list(_WHERE)
 
 
 def __getattr__(name: str):
