@@ -241,6 +241,8 @@ class _Rows:
         otherwise the reduced Hessian Z' W Z, Z a basis of that null space.
         """
         free = np.flatnonzero(side == 0.0)
+        if not len(free):                    # every input on its bound: a vertex of the bounds alone
+            return not self.C                # (active rows on no free input are dependent)
         W = self.hessian(lam)[free[:, None], free]
         A = A[:, free]
         L, info = dpotrf(W, lower=1)

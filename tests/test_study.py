@@ -219,3 +219,16 @@ def test_oscillation_is_two_thetas_back_and_forth():
     assert oscillates(result(0.4, 0.2, 0.4, 0.2, 0.4))
     assert not oscillates(result(0.4, 0.2, 0.283, 0.238))
     assert not oscillates(result(0.4, 0.2, 0.4))
+
+
+def test_json_to_standard_output_is_the_record_alone(tmp_path):
+    """--json -: standard output holds the JSON record and nothing else (the summary, the
+    picture paths and anything a library might print go elsewhere); the same on --resume."""
+    for extra in ([], ["--resume"]):
+        done = chatmpc("study", "--users", 4, "--random", 1, "--oracle", "--budget", 3, "--out", tmp_path / "s",
+                       "--json", "-", *extra)
+        assert done.returncode == 0, done.stderr
+        record = json.loads(done.stdout)
+        assert len(record["users"]) == 4 and record["summary"]
+        assert "users" in done.stderr and "report" in done.stderr
+        assert "DTRTRS" not in done.stdout + done.stderr        # LAPACK's complaint about an empty system

@@ -9,7 +9,8 @@ from typing import List, Optional
 import typer
 
 from ..terminal import shown
-from .common import DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, console, err_console, fail, load_env
+from .common import DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, err_console, fail, load_env, report_console, \
+    to_stdout
 
 
 def study(
@@ -23,7 +24,8 @@ def study(
     budget: int = typer.Option(8, "--budget", help="Prompts a user types at most before giving up."),
     seed: int = typer.Option(0, "--seed", help="The same seed gives the same study, however many workers run it."),
     out: Path = typer.Option(DEFAULT_OUT / "study", "--out", "-o", help="Folder for the users, report and plots."),
-    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the summary and every user as JSON."),
+    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the summary and every user as JSON "
+                                              "('-': standard output, the rest to standard error)."),
     oracle: bool = typer.Option(False, "--oracle", help="Read each sentence as its true marker (no interpreter)."),
     workers: Optional[int] = typer.Option(None, "--workers", "-w", help="Start a local Dask cluster of N processes."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Run on the Dask cluster at tcp://HOST:PORT."),
@@ -85,8 +87,9 @@ def _run(settings, named, out: Path, json_path, workers, scheduler, resume) -> N
         fail(f"--out {out}: cannot be written ({exc.strerror or exc})")
     environments = _environments(settings, named, out)
     todo = [i for i in range(settings.users) if i not in done]
+    say = report_console(json_path)       # standard error when the record goes to standard output
     if resume:
-        console.print(f"resuming {shown(out, None)}: {len(done)} of {settings.users} users already done", soft_wrap=True)
+        say.print(f"resuming {shown(out, None)}: {len(done)} of {settings.users} users already done", soft_wrap=True)
     if todo and not workers and not scheduler and not settings.oracle:
         _load_model(settings.model)
     started = time.perf_counter()
@@ -98,7 +101,7 @@ def _run(settings, named, out: Path, json_path, workers, scheduler, resume) -> N
                    "first_user_seconds": None if first is None else round(first - started, 3),
                    "first_user_episodes": ran[0]["episodes"] if ran else 0})
     if ran:
-        console.print(f"{len(ran)} users, {episodes} episodes in {seconds:.1f} s "
+        say.print(f"{len(ran)} users, {episodes} episodes in {seconds:.1f} s "
                       f"({episodes / max(seconds, 1e-9):.1f} episodes/s)")
     if failed:
         for index, exc in failed[:10]:
@@ -187,11 +190,12 @@ def _finish(settings, environments, store, out: Path, json_path) -> None:
             write_json(Path(json_path), record)
     except OSError as exc:
         fail(f"cannot write the results ({exc.strerror or exc}: {getattr(exc, 'filename', '') or out})")
-    print_summary(console, summary, settings)
+    say = report_console(json_path)
+    print_summary(say, summary, settings)
     for kind, path in pictures.items():
-        console.print(f"{kind:10s} {shown(path, None)}", soft_wrap=True)
-    if json_path is not None:
-        console.print(f"record     {shown(json_path, None)}", soft_wrap=True)
+        say.print(f"{kind:10s} {shown(path, None)}", soft_wrap=True)
+    if json_path is not None and not to_stdout(json_path):
+        say.print(f"record     {shown(json_path, None)}", soft_wrap=True)
 
 
 def _dumps(payload) -> str:
