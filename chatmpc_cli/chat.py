@@ -58,6 +58,7 @@ class Chat:
         self._problems = 0
         self._last_ctrl_c = False
         self._lines: Iterator[object] = iter(())   # the reader, for questions back (see confirm)
+        self._pushed: list[object] = []            # a line a question back read that was no answer
 
     # ------------------------------------------------------------------ output
 
@@ -183,7 +184,13 @@ class Chat:
             answer = None
         if self.echo and answer is not None:
             self.say(f"[dim]{PROMPT}[/]{shown(answer, None)}")
-        return (answer or "").strip().lower() in ("y", "yes")
+        word = (answer or "").strip().lower()
+        if answer is not None and word not in ("", "y", "yes", "n", "no"):
+            # not an answer but the next sentence (or command): the question is declined
+            # and the line is handled as if typed at the prompt, not lost
+            self.say("  (not a yes or no: not applied; your line is read as the next prompt)", style="dim")
+            self._pushed.append(answer)
+        return word in ("y", "yes")
 
     def command(self, line: str) -> bool:
         """Run one slash command; False means leave."""
@@ -296,12 +303,19 @@ class Chat:
         self.show_warnings()
         return going_on
 
+    def _with_pushed(self, lines: Iterator[object]) -> Iterator[object]:
+        """The lines read, each followed by any line a question back gave back (see confirm)."""
+        for line in lines:
+            yield line
+            while self._pushed:
+                yield self._pushed.pop(0)
+
     def run(self, lines, on_interrupt: Callable[[], bool] | None = None) -> str:
         """Read and handle lines until /quit, end of input or Ctrl-C; say how it ended.
 
         A Ctrl-C during a turn (a trial, the wait for the model) ends that turn; the chat
         goes on when ``on_interrupt()`` says so (on a terminal), else it leaves."""
-        self._lines = iter(lines)
+        self._lines = self._with_pushed(iter(lines))
         while True:
             try:
                 for line in self._lines:

@@ -212,6 +212,18 @@ def test_the_chat_asks_one_line_and_applies_only_on_yes(room, answer, applied):
 
 
 @pytest.mark.slow
+def test_a_sentence_typed_where_the_answer_waits_is_read_as_the_next_prompt(room):
+    """Not a yes or no: the question is declined and the line is not lost."""
+    s = session(room)
+    console = Console(record=True, width=200)
+    Chat(s, console, echo=True).run(iter([UNSURE, "Keep away from the bike.", "/gamma"]))
+    unsure, sure = [h for h in s.history if h.kind == "prompt"]
+    assert not unsure.changed and "not applied" in unsure.note
+    assert sure.prompt == "Keep away from the bike." and sure.gamma_after["bicycle"] < sure.gamma_before["bicycle"]
+    assert "read as the next prompt" in console.export_text()
+
+
+@pytest.mark.slow
 def test_replay_never_asks_and_records_the_reason(room):
     s = session(room)
     replay_environment(s, [(1, UNSURE), (2, "Keep away from the bike.")])
