@@ -41,6 +41,19 @@ def fingerprint(prompts: Path, sources: Sequence[str], theta: Mapping[str, float
     }
 
 
+_WHAT = {"prompts": "prompt file", "prompts_sha256": "prompt file", "environments": "environments",
+         "theta": "start θ", "model": "model", "updater": "updater", "update_constant": "update constant"}
+
+
+def _differences(found, header: dict) -> str:
+    """What differs between a progress file's first line and this replay's, in words."""
+    if not isinstance(found, dict) or found.get("replay_progress") != header.get("replay_progress"):
+        return "another format"
+    keys = [k for k in dict.fromkeys([*header, *found]) if found.get(k) != header.get(k)]
+    words = list(dict.fromkeys(_WHAT.get(k, k) for k in keys))
+    return "other " + ", ".join(words)
+
+
 def _sha256(path: Path) -> str | None:
     try:
         return hashlib.sha256(Path(path).read_bytes()).hexdigest()
@@ -80,8 +93,8 @@ class Progress:
                 break
             if k == 0:
                 if data != header:
-                    raise ResumeError(f"{path} is the progress of another replay (other prompts, environments, "
-                                      "start θ or model); replay without --resume to start afresh")
+                    raise ResumeError(f"{path} is the progress of another replay ({_differences(data, header)}); "
+                                      "replay without --resume to start afresh")
             elif not _entry_ok(data):
                 break
             else:
