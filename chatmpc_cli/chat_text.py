@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Mapping, Sequence
 
+from .history import undone_text
 from .terminal import shown
 
 SIGN = {-1: "−1", 0: "0", 1: "+1"}
@@ -103,10 +104,7 @@ def undo_text(history, change) -> str:
     undone = next((h for h in history if h.index == change.entry.undoes), None)
     if undone is None:
         return shown(change.note)
-    what = f"“{shown(undone.prompt)}”" if undone.prompt else f"/{undone.kind}"
-    trial = undone.trial_number
-    where = f" (the {'prompt' if undone.prompt else 'change'} before Trial {trial})" if trial is not None else ""
-    return f"undid {what}{where}"
+    return undone_text(undone, shown)
 
 
 def history_lines(session, since: int) -> list[str]:

@@ -18,6 +18,15 @@ KINDS = ("start", "prompt", "set", "undo", "reset", "env")
 UNDOABLE = ("prompt", "set", "reset")
 
 
+def undone_text(entry: "HistoryEntry", show=str) -> str:
+    """What an /undo undid, in prompts and trials: ``undid “...” (the prompt before Trial 3)``;
+    ``show`` makes the prompt printable (the chat's terminal.shown)."""
+    what = f"“{show(entry.prompt)}”" if entry.prompt else f"/{entry.kind}"
+    trial = entry.trial_number
+    where = f" (the {'prompt' if entry.prompt else 'change'} before Trial {trial})" if trial is not None else ""
+    return f"undid {what}{where}"
+
+
 def now() -> str:
     return datetime.now(timezone.utc).astimezone().isoformat(timespec="seconds")
 

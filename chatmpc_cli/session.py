@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
 from .files import reason
-from .history import Change, HistoryEntry, now
+from .history import Change, HistoryEntry, now, undone_text
 from .outcome import of_trials
 from .parts import Parts
 from .pictures import PictureWorker, draw_trials, picture_paths
@@ -236,10 +236,7 @@ class Session:
                 self.theta[t] = min(max(g, GAMMA_MIN), GAMMA_MAX)
         self.update_state = _state(entry.updater_state, f"history[{k}].updater_state")
         self.history[k] = entry.marked_undone()
-        what = f"“{entry.prompt}”" if entry.prompt else f"/{entry.kind}"
-        trial = entry.trial_number
-        at = f" (the change before Trial {trial})" if trial is not None else ""
-        return self._record("undo", before, note=f"undid {what}{at}", undoes=entry.index, state_before=state_before)
+        return self._record("undo", before, note=undone_text(entry), undoes=entry.index, state_before=state_before)
 
     def switch(self, name_or_path: str) -> Change:
         """Go to another environment, keeping theta (raises ConfigError)."""

@@ -104,6 +104,8 @@ def test_chat_through_piped_input(tmp_path):
     # /history and /undo speak in trials and prompts
     assert "Trial 2   “Separate from the vase.”" in text
     assert "undid “You don't have to be so careful about the toy.” (the prompt before Trial 3)" in text
+    notes = [h.get("note") for h in json.loads((out / "profile.json").read_text())["history"] if h["kind"] == "undo"]
+    assert notes == ["undid “You don't have to be so careful about the toy.” (the prompt before Trial 3)"]  # as said
     assert "“You don't have to be so careful about the toy.”  (undone)" in text
     assert "entry" not in text
     # the pictures' folder is named once, relative to where the chat runs; no preview in a pipe
