@@ -13,10 +13,13 @@ import os
 from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
+from typing import Callable, TypeVar
 
 from .files import NotRegularFile, json_text, read_input, reason, write_atomic
 from .history import HistoryEntry, HistoryError, now
 from .theta import GAMMA_MAX, GAMMA_MIN
+
+T = TypeVar("T")
 
 PROFILE_FORMAT = 1
 MAX_PROFILE_BYTES = 64 << 20
@@ -137,6 +140,20 @@ def backup_profile(path: Path) -> Path:
         target = path.with_name(f"{path.name}.bak-{stamp}-{n}")
     os.replace(path, target)
     return target
+
+
+def open_or_back_up(open_: Callable[[], T], profile: Path | None) -> tuple[T, list[str]]:
+    """``open_()`` (a session on ``profile``); when the profile is unreadable it is moved
+    aside (``<name>.bak-<timestamp>``) and ``open_()`` starts afresh.  A ProfileError whose
+    action is ``refuse`` (another format version, other obstacle types) propagates, the
+    profile untouched.  Returns what ``open_`` gave and the remarks."""
+    try:
+        return open_(), []
+    except ProfileError as exc:
+        if exc.action != "backup" or profile is None:
+            raise
+        moved = backup_profile(Path(profile))
+        return open_(), [f"{exc}; moved it to {moved} and started a fresh profile"]
 
 
 @dataclass(frozen=True)

@@ -19,16 +19,18 @@ front end (``chat.py``) or the batch command (``replay``) shows it.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from .environment import Environment, load_environment
 from .files import reason
 from .history import Change, HistoryEntry, now, undone_text
+from .interpreter.updater import DEFAULT_UPDATER, get_updater, state_from_dict, state_to_dict
 from .outcome import of_trials
 from .parts import Parts
 from .pictures import PictureWorker, draw_trials, picture_paths
-from .profile import Profile, ProfileError, backup_profile, read_profile, resume_profile, write_profile
+from .profile import Profile, open_or_back_up, read_profile, resume_profile, write_profile
 from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 from .trial import Trial
 
@@ -69,8 +71,6 @@ class Session:
         updater: str | None = None,
         update_constant: float | None = None,
     ):
-        from .interpreter.updater import DEFAULT_UPDATER, get_updater
-
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
         self.parts = parts if parts is not None else Parts(model, interpreter)
@@ -81,7 +81,7 @@ class Session:
         self.loader = loader
         self.draw = draw
         self.picture_tag = picture_tag      # file-name prefix of the pictures (replay-paper-, ...)
-        self._worker: PictureWorker | None = None
+        self.picture_worker: PictureWorker | None = None   # the process drawing pictures off the interactive path
         self.env = env
         self.environments: dict[str, Environment] = {}
         self.trials: dict[str, list[Trial]] = {}
@@ -104,13 +104,14 @@ class Session:
         if added:
             self.notes.append(added)
         if parallel_pictures:
-            self._worker = PictureWorker()
+            self.picture_worker = PictureWorker()
 
     # ---------------------------------------------------------------- opening
 
     def _resume(self, profile: Profile) -> None:
         resumed = resume_profile(profile, self.profile_path, self.env)
-        self.theta, self.gamma0, self.update_state = resumed.theta, resumed.gamma0, _state(resumed.updater_state, "")
+        self.theta, self.gamma0 = resumed.theta, resumed.gamma0
+        self.update_state = state_from_dict(resumed.updater_state, "")
         self.history, self.created = list(profile.history), profile.created
         self.notes.extend(resumed.notes)
 
@@ -234,7 +235,7 @@ class Session:
         for t, g in entry.gamma_before.items():
             if t in self.theta:
                 self.theta[t] = min(max(g, GAMMA_MIN), GAMMA_MAX)
-        self.update_state = _state(entry.updater_state, f"history[{k}].updater_state")
+        self.update_state = state_from_dict(entry.updater_state, f"history[{k}].updater_state")
         self.history[k] = entry.marked_undone()
         return self._record("undo", before, note=undone_text(entry), undoes=entry.index, state_before=state_before)
 
@@ -275,7 +276,7 @@ class Session:
         trial = Trial(len(trials) + 1, self.env.name, gamma, prompt, marker, episode, changed=changed, note=note)
         asked = marker if entry is not None and entry.kind == "prompt" else None
         outcome = of_trials(asked, trials[-1] if trials else None, trial, self.env.types)
-        trials.append(trial)
+        trials.append(trial)              # drawn with the others
         pictures: dict[str, str] = {}
         if draw if draw is not None else self.draw:
             try:
@@ -283,9 +284,8 @@ class Session:
             except OSError as exc:
                 self.warnings.append(f"pictures not written ({reason(exc)}); the trial is kept")
         t2 = time.perf_counter()
-        trial = Trial(trial.number, trial.environment, trial.gamma, trial.prompt, trial.marker, episode,
-                      pictures, changed, note, {"episode": t1 - t0, "pictures": t2 - t1}, outcome)
-        trials[-1] = trial
+        trials[-1] = trial = replace(trial, pictures=pictures, seconds={"episode": t1 - t0, "pictures": t2 - t1},
+                                     outcome=outcome)
         if entry is None:
             self._record("start", self.theta, note="no prompt")
         k = self._pending
@@ -303,24 +303,17 @@ class Session:
         """The map with every trial of the environment overlaid, and the clearance plot."""
         key = key or self._key
         env = self.environments[key]
-        return draw_trials(env, self.trials[key], self.picture_paths(env), self._worker)
-
-    @property
-    def picture_worker(self) -> PictureWorker | None:
-        """The process drawing the pictures off the interactive path, if any."""
-        return self._worker
+        return draw_trials(env, self.trials[key], self.picture_paths(env), self.picture_worker)
 
     def close(self, timeout: float = 120.0) -> bool:
         """Write the newest pictures and stop the picture process (if any); the session
         stays usable.  False when some picture was not written within ``timeout``."""
-        worker, self._worker = self._worker, None
+        worker, self.picture_worker = self.picture_worker, None
         return worker.close(timeout) if worker is not None else True
 
     # ---------------------------------------------------------------- profile
 
     def to_profile(self) -> Profile:
-        from .interpreter.updater import state_to_dict
-
         return Profile(dict(self.theta), dict(self.gamma0), tuple(self.history), self.created, self.env.name,
                        state_to_dict(self.update_state))
 
@@ -347,24 +340,8 @@ class Session:
             self.unsaved = reason(exc)
 
 
-def _state(data, where: str) -> dict:
-    from .interpreter.updater import state_from_dict
-
-    return state_from_dict(data, where)
-
-
 def open_session(env: Environment, profile: Path | None, **kwargs) -> tuple[Session, list[str]]:
-    """A session resuming ``profile`` when it can; an unreadable profile is moved
-    aside (``<name>.bak-<timestamp>``) and a fresh one started.  A profile of
-    another format version or for other obstacle types raises ProfileError
-    (action ``refuse``) and is left untouched.  Returns the session and remarks."""
-    remarks: list[str] = []
-    try:
-        session = Session(env, profile=profile, **kwargs)
-    except ProfileError as exc:
-        if exc.action != "backup" or profile is None:
-            raise
-        moved = backup_profile(Path(profile))
-        remarks.append(f"{exc}; moved it to {moved} and started a fresh profile")
-        session = Session(env, profile=profile, **kwargs)
+    """A session resuming ``profile`` when it can (``profile.open_or_back_up``: an unreadable
+    one is moved aside, one of another format or types refused); the session and remarks."""
+    session, remarks = open_or_back_up(lambda: Session(env, profile=profile, **kwargs), profile)
     return session, remarks + session.notes
