@@ -43,7 +43,8 @@ from chatmpc_cli import interpreter as I  # noqa: E402
 from chatmpc_cli.environment import load_environment  # noqa: E402
 
 INTENTS = ROOT / "tests" / "data" / "intents"
-TEST2 = INTENTS / "heldout" / "test2.tsv"      # a held-out set measured when it is there
+TEST2 = INTENTS / "heldout" / "test2.tsv"
+TEST3 = INTENTS / "heldout3" / "test3.tsv"    # the held-out set: five rooms no other set has
 PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
                  "You don't have to be so careful about the toy.": "vase=0,toy=+1"}
 
@@ -95,8 +96,9 @@ def all_sets():
     return {
         "dev": ("dev (tuning)", lambda: read_intents(INTENTS / "dev.tsv")),
         "dev2": ("dev2 (tuning)", lambda: read_intents(INTENTS / "dev2.tsv")),
-        "test": ("test (held out)", lambda: read_intents(INTENTS / "test.tsv")),
-        "test2": ("test2 (held out)", lambda: read_intents(TEST2)),
+        "test": ("test (seen)", lambda: read_intents(INTENTS / "test.tsv")),
+        "test2": ("test2 (seen)", lambda: read_intents(TEST2)),
+        "test3": ("test3 (held out)", lambda: read_intents(TEST3)),
         "table1": ("paper Table I", lambda: table),
         "paper": ("paper.txt in A and B", lambda: replay),
         "labelled": ("labelled (tests)", lambda: read_older(ROOT / "tests" / "data" / "interpreter_prompts.tsv")),
@@ -153,9 +155,9 @@ def measure(predict, rows):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, help="also write the results (with every miss) here")
-    parser.add_argument("--sets", default="dev,dev2,test,test2,table1,paper,labelled,heldout1,heldout2",
-                        help="comma-separated: dev, dev2, test, test2 (when tests/data/intents/heldout/test2.tsv "
-                             "exists), table1, paper, labelled, heldout1, heldout2")
+    parser.add_argument("--sets", default="dev,dev2,test,test2,test3,table1,paper,labelled,heldout1,heldout2",
+                        help="comma-separated: dev, dev2, test, test2, test3, table1, paper, labelled, heldout1, "
+                             "heldout2")
     parser.add_argument("--no-baseline", action="store_true", help="skip the interpreter of 9e585dd")
     args = parser.parse_args(argv)
     sets = all_sets()
@@ -163,8 +165,6 @@ def main(argv=None) -> int:
     unknown = [s for s in wanted if s not in sets]
     if unknown:
         parser.error(f"unknown set {unknown[0]!r}; expected one of {', '.join(sets)}")
-    if "test2" in wanted and not TEST2.is_file():
-        wanted.remove("test2")       # not written yet: the slot stays empty
 
     t0 = time.perf_counter()
     embedder = I.load_embedder()
@@ -211,7 +211,7 @@ def main(argv=None) -> int:
         label, read = sets[key]
         rows = read()
         results["sets"][key] = {"label": label, **{name: measure(f, rows) for name, f in extractors.items()}}
-        if key in ("dev", "dev2", "test", "test2"):
+        if key in ("dev", "dev2", "test", "test2", "test3"):
             results["sets"][key]["noun_false_matches"] = false_matches(ours, interpreters, rows)
     print_tables(results, list(extractors))
     if args.json:

@@ -46,6 +46,15 @@ def marker(**entries):
 # ---------------------------------------------------------------- no model
 
 
+def test_a_guessed_spelling_never_puts_in_a_negation():
+    from chatmpc_cli.interpreter.text import correct_spelling
+
+    words = {"never": 50, "nearer": 5, "keep": 40, "away": 40}
+    assert correct_spelling("go nerer the object", words, set()) == "go nearer the object"
+    assert correct_spelling("nevr go near", words, set()) == "never go near"      # the only word so near
+    assert correct_spelling("kep awya", words, set()) == "keep away"
+
+
 @pytest.mark.parametrize("clause, sign", [
     ("Stay far from the object", -1),
     ("Give the object a wide berth", -1),
@@ -144,6 +153,21 @@ def test_every_category(room, prompt, expected):
 
 
 @pytest.mark.slow
+@pytest.mark.slow
+@pytest.mark.parametrize("types, prompt, expected", [
+    # a word the sentence model hardly knows, whose first meaning WordNet gives as the type's
+    (("piano", "grandma"), "Granny is happy for you to come closer.", {"grandma": +1}),
+    (("piano", "grandma"), "Go further around the piano, granny is nervous.", {"piano": -1, "grandma": -1}),
+    # words for the types just named, or for all of them
+    (("lamp", "chair", "rug"), "The lamp and the rug, both of them, you may pass tighter.", {"lamp": +1, "rug": +1}),
+    (("lamp", "chair", "rug"), "Keep well away from all three.", {"lamp": -1, "chair": -1, "rug": -1}),
+    (("lamp", "chair", "rug"), "Never brush against any of them.", {"lamp": -1, "chair": -1, "rug": -1}),
+])
+def test_the_users_words_for_one_type_or_for_several(paper, types, prompt, expected):
+    intent = paper.with_types(types).extract(prompt)
+    assert intent.marker == {t: expected.get(t, 0) for t in types}, intent.note
+
+
 def test_a_nearby_noun_is_read_with_a_note_and_a_far_one_is_not(room):
     assert "read 'bike' as bicycle" in room.extract("Keep away from the bike.").note
     intent = room.extract("Keep away from the piano.")

@@ -13,7 +13,13 @@ _GENERIC = [
     ("everything",), ("every", "obstacle"), ("every", "object"), ("all", "obstacles"), ("all", "objects"),
     ("all", "the", "obstacles"), ("all", "the", "objects"), ("all", "of", "them"), ("both", "of", "them"),
     ("the", "obstacles"), ("obstacles",), ("any", "obstacle"), ("each", "obstacle"),
+    ("any", "of", "them"), ("each", "of", "them"), ("every", "one", "of", "them"), ("them", "all"),
+    ("all", "three"), ("all", "four"), ("all", "five"), ("all", "six"), ("the", "three", "of", "them"),
+    ("the", "four", "of", "them"), ("all", "the", "things"), ("all", "these"), ("the", "whole", "lot"),
+    ("the", "two", "of", "them"), ("the", "pair", "of", "them"),
 ]
+# Words for "the two just named": the types the prompt names, or every type when it names fewer than two.
+_BOTH = {("both", "of", "them"), ("the", "two", "of", "them"), ("the", "pair", "of", "them")}
 # Short function words never taken for a type on their own.
 _NEVER_PARTIAL = {"can", "the", "a", "an", "of", "in", "on", "at", "to", "and", "or", "is", "it", "big",
                   "small", "old", "new", "red", "top", "box"}
@@ -167,7 +173,8 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
         for i in range(len(tokens) - n + 1):
             if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
                 taken.update(range(i, i + n))
-                for t in types:
+                named = list(dict.fromkeys(m.type for m in mentions if m.kind != "all"))
+                for t in (named if phrase in _BOTH and len(named) >= 2 else types):
                     mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
     mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
     return mentions

@@ -14,7 +14,9 @@ type are compared with the types in two ways:
   "type" and "the type" (and to the type's aliases), averaged.
 
 A noun WordNet relates to a type and at least ``FLOOR_SIMILARITY`` from it is
-read as that type, sure.  Without such a relation the similarity alone
+read as that type, sure; so is a noun whose first physical meaning *is* one of the
+type's, however far the sentence model puts them ("vitrine", "gramps": words it
+hardly knows).  Without such a relation the similarity alone
 decides, and it is trusted less: at least ``MAP_SIMILARITY`` (and clearly
 nearer that type than any other) is sure, and so is ``ASK_SIMILARITY`` and more
 ``CLEAR_MARGIN`` nearer it than any other where WordNet cannot judge (it knows
@@ -54,24 +56,31 @@ _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", 
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
              "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}
+_CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "because"}
+_SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
+                  "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
+                  "likes", "hates", "minds", "doesn't", "won't", "would", "should", "could"}
 _STRONG = ("synonym", "narrower", "broader")
 _SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}"}
 
 
 def noun_candidates(text: str, taken: Collection[int], dictionary: Collection[str]) -> list[tuple[int, int, str]]:
-    """Runs of one or two unknown words after an opener: (start, end) token range and text."""
+    """Runs of one or two unknown words after an opener, or starting a clause as its subject
+    ("Gramps is fine with it"): (start, end) token range and text."""
     tokens = _tokenize(text)
     out = []
-    k = 1
+    k = 0
     while k < len(tokens):
         tok = tokens[k]
-        opener = tokens[k - 1].low in _OPENERS
-        if opener and k not in taken and _unknown(tok.low, dictionary):
+        if k not in taken and _unknown(tok.low, dictionary):
             end = k + 1
             if end < len(tokens) and end not in taken and _unknown(tokens[end].low, dictionary):
                 end += 1
-            out.append((k, end, text[tok.start:tokens[end - 1].end]))
-            k = end
+            starts = k == 0 or tokens[k - 1].low in _CLAUSE_STARTS
+            subject = starts and end < len(tokens) and tokens[end].low in _SUBJECT_VERBS
+            if k and tokens[k - 1].low in _OPENERS or subject:
+                out.append((k, end, text[tok.start:tokens[end - 1].end]))
+                k = end
         k += 1
     return out
 
@@ -87,6 +96,7 @@ class Relation:
     kind: str                 # synonym, narrower (the noun is a kind of the type), broader, kin
     steps: int
     apex: str                 # the meaning where they meet
+    main: bool = False        # through the noun's first physical meaning (what the word mostly means)
 
     @property
     def strong(self) -> bool:
@@ -117,10 +127,15 @@ class Lexical:
         return [], 0
 
     def _ancestors_of_type(self, type_name: str) -> dict[int, int] | None:
+        """Every physical meaning of the type and what lies above them (a "radiator" is a car's
+        and a room's; the room's is a heater), with the fewest steps to each."""
         if type_name not in self._type_ancestors:
-            meanings, extra = self._meanings(type_name, first_only=True)
-            self._type_ancestors[type_name] = (
-                {o: k + extra for o, k in self.wordnet.ancestors(meanings[0], STEPS).items()} if meanings else None)
+            meanings, extra = self._meanings(type_name, first_only=False)
+            above: dict[int, int] = {}
+            for m in meanings:
+                for o, k in self.wordnet.ancestors(m, STEPS).items():
+                    above[o] = min(above.get(o, 99), k + extra)
+            self._type_ancestors[type_name] = above or None
         return self._type_ancestors[type_name]
 
     def judges(self, noun: str, type_name: str) -> bool:
@@ -143,7 +158,7 @@ class Lexical:
                 continue
             best = None
             for o in mine.keys() & theirs.keys():
-                rel = self._relation(mine[o], theirs[o], o)
+                rel = self._relation(mine[o], theirs[o], o, o == meanings[0] and not extra)
                 if rel is not None and (best is None or (not best.strong, best.steps) > (not rel.strong, rel.steps)):
                     best = rel
             if best is not None:
@@ -153,10 +168,10 @@ class Lexical:
             out = {t: r for t, r in out.items() if t not in broader}
         return out
 
-    def _relation(self, i: int, j: int, apex: int) -> Relation | None:
+    def _relation(self, i: int, j: int, apex: int, main: bool) -> Relation | None:
         name = self.wordnet.synset(apex).words[0]
         if i == 0 and j == 0:
-            return Relation("synonym", 0, name)
+            return Relation("synonym", 0, name, main)
         if j == 0 and i <= 2:
             return Relation("narrower", i, name)
         below = self.wordnet.below(apex)
@@ -222,7 +237,8 @@ class NounMatcher:
     def match(self, noun: str, sims: np.ndarray) -> tuple[str, float, Relation | None, bool] | None:
         """The type a noun stands for: (type, similarity, WordNet's relation, sure), or None."""
         relations = self.lexical.relations(noun) if self.lexical is not None else {}
-        strong = [(t, r) for t, r in relations.items() if r.strong and sims[self.types.index(t)] >= FLOOR_SIMILARITY]
+        strong = [(t, r) for t, r in relations.items()
+                  if r.strong and (sims[self.types.index(t)] >= FLOOR_SIMILARITY or r.kind == "synonym" and r.main)]
         if strong:
             strong.sort(key=lambda tr: (tr[1].steps, -sims[self.types.index(tr[0])]))
             t, rel = strong[0]

@@ -85,7 +85,9 @@ def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection
     A word that is neither ``known`` (real English words) nor in ``dictionary``
     (the words of the example sentences, with their counts) becomes the most
     frequent dictionary word within one edit (two for words of seven letters or
-    more); words with no such neighbour stay as they are.
+    more); words with no such neighbour stay as they are. The nearest word wins, and
+    of words as near, one that is no negation ("nerer" is "nearer", not "never": a
+    negation put in by a guess turns the reading around), then the most frequent.
     """
     from .mentions import _edit_distance
 
@@ -95,13 +97,17 @@ def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection
         if len(low) < 3 or low in dictionary or low in known or not low.isalpha():
             return word
         budget = 1 if len(low) < 7 else 2
-        best = [(n, w) for w, n in dictionary.items()
-                if abs(len(w) - len(low)) <= budget and _edit_distance(low, w, budget) <= budget]
-        return max(best)[1] if best else word
+        best = []
+        for w, n in dictionary.items():
+            if abs(len(w) - len(low)) <= budget and (d := _edit_distance(low, w, budget)) <= budget:
+                best.append((-d, w not in _NEGATIONS, n, w))
+        return max(best)[-1] if best else word
 
     text = re.sub(r"\b[A-Za-z]+\b", lambda m: _BARE_CONTRACTIONS.get(m.group().lower(), m.group()), text)
     return re.sub(r"[A-Za-z]+", fix, text)
 
+
+_NEGATIONS = {"never", "not", "no", "nor", "none", "nothing", "nowhere", "neither", "don't", "dont"}
 
 # contractions typed without their apostrophe ("dont avoid it")
 _BARE_CONTRACTIONS = {w.replace("'", ""): w for w in (
