@@ -47,6 +47,7 @@ CLEAR_MARGIN = 0.35       # where WordNet cannot judge, this far nearer one type
 FLOOR_SIMILARITY = 0.3    # a WordNet relation is trusted down to this similarity
 BROADER_LIMIT = 100       # a broader word stands for one type only if this few meanings lie below it
 KIN_LIMIT = 250           # kin: two kinds of one thing this specific
+TYPE_MEANINGS = 2         # a type's most frequent physical meanings that count
 STEPS = 3                 # how far up WordNet's hierarchy a relation is looked for
 
 _OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that", "these", "those",
@@ -127,12 +128,13 @@ class Lexical:
         return [], 0
 
     def _ancestors_of_type(self, type_name: str) -> dict[int, int] | None:
-        """Every physical meaning of the type and what lies above them (a "radiator" is a car's
-        and a room's; the room's is a heater), with the fewest steps to each."""
+        """The type's first ``TYPE_MEANINGS`` physical meanings and what lies above them (a
+        "radiator" is a car's and a room's; the room's is a heater), with the fewest steps to
+        each; not its rarer ones (a cat is no lion)."""
         if type_name not in self._type_ancestors:
             meanings, extra = self._meanings(type_name, first_only=False)
             above: dict[int, int] = {}
-            for m in meanings:
+            for m in meanings[:TYPE_MEANINGS]:
                 for o, k in self.wordnet.ancestors(m, STEPS).items():
                     above[o] = min(above.get(o, 99), k + extra)
             self._type_ancestors[type_name] = above or None
