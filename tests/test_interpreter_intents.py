@@ -56,6 +56,24 @@ def test_a_guessed_spelling_never_puts_in_a_negation():
 
 
 @pytest.mark.parametrize("clause, sign", [
+    # idioms: their direction is not their words'
+    ("Don't sneak up on the object", -1),
+    ("Cut it a bit finer past the object", +1),
+    ("You could trim the detour round the object", +1),
+    ("Keep the object at arm's length", -1),
+    ("Go easy around the object, it spooks", -1),
+    ("You practically drove into the object", -1),
+    ("You just about clipped the object", -1),
+    ("You missed the object by a whisker", -1),
+    ("We're chucking the object out next week", +1),
+    ("Would it be too much to ask for more space near the object?", -1),
+    # a complaint said once is turned once
+    ("That enormous loop around the object was not necessary", +1),
+    # what the type is like, what the robot is told, what it is promised
+    ("The object is shatterproof", +1),
+    ("You shouldn't wake the object", -1),
+    ("You won't knock the object over, so get closer", +1),
+    ("The object isn't something you can bump into", -1),
     ("Stay far from the object", -1),
     ("Give the object a wide berth", -1),
     ("Don't stay so far from the object", +1),          # double negation

@@ -31,6 +31,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .idioms import plain
+
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
 
 _AWAY = {
@@ -47,17 +49,20 @@ _CLOSER = {
 _CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
          "worried", "frightened", "dangerous", "risky", "fright", "fear", "scares", "scare", "frightens",
-         "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary"}
+         "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary",
+         "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches"}
 # what the type is like: only negation turns these around ("it isn't fragile")
 _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
           "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
           "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
-          "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured"}
+          "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
+          "disturb", "wake", "upset", "startle", "spook"}
 _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
-           "thrown", "disposable", "replaceable", "cheap", "worthless"}
-_FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill"}
+           "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap"}
+_FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
+                "startle", "spook"}
 _WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
           "frightens", "terrifies", "terrified", "unnerves", "alarms", "bothers", "panics", "scary"}
 _CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
@@ -88,7 +93,7 @@ _BREAKS = {",", ";", ":", ".", "!", "?", "but", "if", "when", "because", "since"
            "unless", "as", "otherwise", "whereas", "yet", "and", "then", "so"}
 # excess: in the whole clause, or ("so", "that", "too") when it modifies the next word
 _EXCESS_CLAUSE = {"overly", "excessively", "pointless", "pointlessly", "needless", "needlessly", "unnecessarily",
-                  "ridiculous", "miles", "why", "waste", "wasting", "wasted", "forever", "silly", "absurd",
+                  "ridiculous", "miles", "halfway", "why", "waste", "wasting", "wasted", "forever", "silly", "absurd",
                   "dangerously", "uncomfortably", "awfully", "scarily", "alarmingly"}
 _EXCESS_NEXT = {"so", "that", "such", "too", "this"}
 _MODIFIED = {"much", "many", "far", "wide", "big", "huge", "long", "large", "fine", "very", "a", "an"}
@@ -126,7 +131,7 @@ class Polarity:
 
 
 def _words(text: str) -> list[str]:
-    text = text.lower().replace("\u2019", "'")
+    text = plain(text)
     text = re.sub(r"\b(\w+)n't\b", r"\1 not", text)
     return _WORD.findall(text)
 
@@ -159,8 +164,8 @@ def _base(words: list[str], k: int) -> int:
         return 0
     if w in _LOCATIVE and prev in ("is", "are", "it's", "sits", "stands"):
         return 0
-    if w in _FRAIL_VERBS and words[0] in ("do", "never", "please", "not"):
-        return +1    # "don't scratch it": an order about contact, not what it is like
+    if w in _FRAIL_VERBS and (words[0] in ("do", "never", "please", "not") or _ordered_not(words, k)):
+        return +1    # "don't scratch it", "you mustn't wake him": an order about contact, not what it is like
     if w == "away" and any(v in _DISPOSE for v in words[max(0, k - 3):k]):
         return 0     # "we throw them away anyway": what happens to it, not a distance
     if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
@@ -169,11 +174,24 @@ def _base(words: list[str], k: int) -> int:
         return 0     # "would you mind passing": a polite request, no care
     if w in _AWAY or w in _CARE or w in _FRAIL:
         return -1
-    if w in _STURDY:
-        return +1
+    if w in _STURDY or w.endswith("proof") and len(w) > 7:
+        return +1        # sturdy, and bulletproof, shatterproof, childproof ...
     if w in _CLOSER or w in _CONTACT or w in _CARELESS:
         return +1
     return 0
+
+
+def _ordered_not(words: list[str], k: int) -> bool:
+    """Is words[k] under "must not", "should not", "do not" (an order, not a description)?"""
+    return any(words[j] in ("must", "should", "do", "shall") and words[j + 1] == "not" for j in range(max(0, k - 4), k))
+
+
+def _assures(seg: list[str], k: int, negation: int) -> bool:
+    """"you aren't going to knock it over", "you won't hit it": no contact is promised, so
+    closer is fine (an order, "don't hit it", is not this, nor "it isn't something you can hit")."""
+    before = seg[:k]
+    return ("you" in seg[:negation] and
+            any(w in ("going", "will", "wo", "would", "could", "can", "ca", "gonna") for w in before))
 
 
 def _segments(words: list[str]) -> list[tuple[list[str], str]]:
@@ -228,7 +246,8 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
             votes.append((_UN_WORDS[w] * (-1 if negation is not None else 1), w))
             negation = None
         elif w == "not" and votes and _NOT_OKAY.match(" ".join(seg[k:k + 2])):
-            votes = [(-s, v) for s, v in votes]     # "closer than that is not okay"
+            if not (excess or past):     # "such a big arc was not needed" complains once, not twice
+                votes = [(-s, v) for s, v in votes]     # "closer than that is not okay"
             k += 1
         elif w in _CANCELS and negation is not None:
             negation = None      # "don't hesitate to", "never fail to"
@@ -255,6 +274,8 @@ def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str
         elif (sign := _base(seg, k)) != 0:
             if w in _CONTACT and k > 0 and seg[k - 1] in _NEAR_MISS:
                 sign, negated = -1, False
+            elif w in _CONTACT and negation is not None and _assures(seg, k, negation):
+                sign, negation = +1, None
             else:
                 negated = negation is not None or last_flipped == k - 1
                 if negated and not enough:

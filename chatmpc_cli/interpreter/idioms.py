@@ -1,0 +1,55 @@
+"""Idioms: phrases whose direction is not that of their words, each said as one word the
+polarity layer knows ("creep up on" approaches, though *creep* alone is a cautious crawl;
+"keep it at arm's length" asks for distance; "too much to ask" is politeness, not excess).
+
+:func:`plain` rewrites them before the polarity layer reads a clause; negation, complaints
+and "less" then act on the word as on any other ("don't creep up on it" = don't approach).
+"""
+
+from __future__ import annotations
+
+import re
+
+_ANY = r"(?:it|him|her|them|the object|that|this|those|these)"
+
+# (pattern over the lower-case clause, apostrophes straight, the word it says)
+_IDIOMS: tuple[tuple[str, str], ...] = (
+    # approach
+    (r"\b(?:creep|creeping|crept|sneak|sneaking|sneaked|snuck|sidle|sidling|sidled|edge|edging|edged|cosy|cozy"
+     r"|snuggle|snuggling)\s+up\s+(?:on|to|against|next to|beside)\b", "approach"),
+    (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+)?(?:fine|finer|close|closer)\b", "closer"),
+    (r"\b(?:shave|shaving|shaved|trim|trimming|trimmed)\s+(?:a\s+(?:bit|little|touch|few\s+\w+)\s+|some\s+)?"
+     r"(?:off|the\s+corner|the\s+turn|the\s+detour|the\s+curve)\b", "closer"),
+    (r"\bcut(?:ting)?\s+(?:the\s+)?corners?\b", "closer"),
+    (r"\btighten(?:ing|ed)?(?:\s+up)?\b", "tighter"),
+    (r"\bup\s+close\b", "close"),
+    (r"\brub\s+(?:shoulders|elbows)\b", "brush"),
+    # distance and care
+    (r"\bat\s+(?:an\s+|arm's\s+|arms\s+)?arm'?s?\s+length\b", "distance"),
+    (r"\barm'?s?\s+length\b", "distance"),
+    (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:on|around|round|near|by|with|past)\b)", "be gentle"),
+    (r"\bgive\s+" + _ANY + r"\s+(?:a\s+)?(?:wide|wider|big|bigger|broad)\s+birth\b", "berth"),   # a common slip
+    (r"\bby\s+(?:a\s+few\s+|mere\s+|only\s+|just\s+)?(?:centimetres|centimeters|cm|inches|millimetres|millimeters"
+     r"|mm|a\s+hair'?s?(?:\s+breadth)?|a\s+whisker|an\s+inch|a\s+fraction|a\s+hair's\s+width)\b", "near miss"),
+    # contact told of the last run
+    (r"\b(?:ran|run|running|drove|driven|driving|bumped|crashed|banged|smashed|plowed|ploughed)\s+(?:right\s+)?"
+     r"(?:into|over)\b(?!\s+to\b)", "hit"),
+    (r"\bjust\s+about\s+(?=\w+ed\b|hit\b)", "almost "),
+    # what is to become of it: it does not matter
+    (r"\b(?:throwing|throw|thrown|threw|chucking|chuck|chucked)(?:\s+" + _ANY + r")?\s+(?:out|away)\b", "junk"),
+    (r"\b(?:getting|get|got)\s+rid\s+of\b", "junk"),
+    (r"\b(?:being\s+)?scrapped\b", "junk"),
+    # politeness, not excess
+    (r"\b(?:would|is)\s+it\s+be\s+too\s+much\s+to\s+ask\b", "please"),
+    (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),
+    (r"\bit\s+is\s+too\s+much\s+to\s+ask\b", "please"),
+)
+_COMPILED = tuple((re.compile(p), word) for p, word in _IDIOMS)
+
+
+def plain(text: str) -> str:
+    """The lower-case clause with its idioms said as the one word each means."""
+    low = text.lower().replace("\u2019", "'")
+    for pattern, word in _COMPILED:
+        low = pattern.sub(word, low)
+    return low
