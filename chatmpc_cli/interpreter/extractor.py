@@ -15,7 +15,7 @@ from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
 from .lexicon import wordnet
 from .mentions import Mention, _english_words, find_mentions
-from .nouns import NounMatcher, noun_candidates
+from .nouns import NounMatcher, noun_candidates, scene_words
 from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
@@ -59,7 +59,7 @@ class Interpreter:
         self._embedder: Embedder | None = embedder
         self._classifier: IntentClassifier | None = None
         self._words: dict[str, int] = {}
-        self._noun_words: dict[str, int] = {}
+        self._noun_words: set[str] = set()
         self._nouns: NounMatcher | None = None
 
     def load(self) -> "Interpreter":
@@ -70,9 +70,7 @@ class Interpreter:
             self._classifier = _trained_classifier(embedder, examples)
             self._embedder = embedder
             self._words = example_words(examples)
-            # words that never name a type: those of the hand-written examples (robot, goal, room ...);
-            # the grammar's (baby, bottles, patient ...) may
-            self._noun_words = example_words(hand)
+            self._noun_words = scene_words(example_words(hand))
         if self._nouns is None:
             self._nouns = NounMatcher(self._embedder.encode, self.types, self.aliases, wordnet)
         return self

@@ -57,12 +57,24 @@ _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", 
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
              "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}
+SCENE_COUNT = 6           # an example word this frequent (pronoun copies included) is a word of the scene
+_SCENE = {"robot", "goal", "start", "path", "route", "way", "trip", "run", "trial", "turn", "corner", "floor", "wall",
+          "door", "doorway", "room", "house", "home", "place", "area", "spot", "hall", "hallway", "corridor",
+          "kitchen", "office", "garden", "yard", "building", "side", "left", "right", "middle", "edge", "centre",
+          "center", "end", "front", "back", "time", "distance", "gap", "space", "margin", "clearance", "speed"}
 _CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "because"}
 _SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
                   "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
                   "likes", "hates", "minds", "doesn't", "won't", "would", "should", "could"}
 _STRONG = ("synonym", "narrower", "broader")
 _SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}"}
+
+
+def scene_words(example_counts: Mapping[str, int]) -> set[str]:
+    """Words that never name a type: the scene's (robot, goal, path, room, the kitchen it is
+    in) and those said again and again in the hand-written examples (distance, gap, way ...);
+    a noun an example mentions once or twice ("the oven", "my grandfather") may still be one."""
+    return _SCENE | {w for w, n in example_counts.items() if n >= SCENE_COUNT}
 
 
 def noun_candidates(text: str, taken: Collection[int], dictionary: Collection[str]) -> list[tuple[int, int, str]]:
