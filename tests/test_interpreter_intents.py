@@ -180,10 +180,20 @@ def test_every_category(room, prompt, expected):
     (("lamp", "chair", "rug"), "The lamp and the rug, both of them, you may pass tighter.", {"lamp": +1, "rug": +1}),
     (("lamp", "chair", "rug"), "Keep well away from all three.", {"lamp": -1, "chair": -1, "rug": -1}),
     (("lamp", "chair", "rug"), "Never brush against any of them.", {"lamp": -1, "chair": -1, "rug": -1}),
+    # a clause of a type alone reads the one before it
+    (("lamp", "chair", "rug"), "Stay wide of the lamp and from the rug, nearer the chair.",
+     {"lamp": -1, "rug": -1, "chair": +1}),
+    (("lamp", "chair", "rug"), "Everything needs more space, the rug above all.", {"lamp": -1, "chair": -1, "rug": -1}),
 ])
 def test_the_users_words_for_one_type_or_for_several(paper, types, prompt, expected):
     intent = paper.with_types(types).extract(prompt)
     assert intent.marker == {t: expected.get(t, 0) for t in types}, intent.note
+
+
+@pytest.mark.slow
+def test_a_noun_known_by_its_last_word_as_a_kind_the_type_is_asks(paper):
+    intent = paper.with_types(("rose bush", "wheelbarrow")).extract("Keep off the prickly shrubs.")
+    assert intent.marker == {"rose bush": -1, "wheelbarrow": 0} and intent.question, intent.note
 
 
 def test_a_nearby_noun_is_read_with_a_note_and_a_far_one_is_not(room):

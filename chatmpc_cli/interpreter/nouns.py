@@ -66,8 +66,9 @@ _CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "be
 _SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
                   "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
                   "likes", "hates", "minds", "doesn't", "won't", "would", "should", "could"}
-_STRONG = ("synonym", "narrower", "broader")
-_SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}"}
+_STRONG = ("synonym", "narrower", "broader", "head")
+_SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}",
+         "head": "a {apex}, as the {} is"}
 
 
 def scene_words(example_counts: Mapping[str, int]) -> set[str]:
@@ -116,7 +117,7 @@ class Relation:
         return self.kind in _STRONG
 
     def says(self, type_name: str) -> str:
-        return _SAYS[self.kind].format(type_name)
+        return _SAYS[self.kind].format(type_name, apex=self.apex)
 
 
 class Lexical:
@@ -126,6 +127,7 @@ class Lexical:
         self.wordnet = wordnet
         self.types = tuple(types)
         self._type_ancestors: dict[str, dict[int, int] | None] = {}
+        self._type_extra: dict[str, int] = {}        # 1 when WordNet knows the type by its last word only
 
     def _meanings(self, words: str, first_only: bool) -> tuple[list[int], int]:
         """The physical meanings of a word or compound, and 1 when only its last word was found
@@ -150,6 +152,7 @@ class Lexical:
                 for o, k in self.wordnet.ancestors(m, STEPS).items():
                     above[o] = min(above.get(o, 99), k + extra)
             self._type_ancestors[type_name] = above or None
+            self._type_extra[type_name] = extra
         return self._type_ancestors[type_name]
 
     def judges(self, noun: str, type_name: str) -> bool:
@@ -173,6 +176,10 @@ class Lexical:
             best = None
             for o in mine.keys() & theirs.keys():
                 rel = self._relation(mine[o], theirs[o], o, o == meanings[0] and not extra)
+                if rel is None and extra and mine[o] == 1 and theirs[o] <= 1 + self._type_extra[t]:
+                    # known by its last word, and the type is one ("thorny shrubs": a rose is a shrub;
+                    # "coffee table", "glass table"): likely, never sure
+                    rel = Relation("head", mine[o] + theirs[o], self.wordnet.synset(o).words[0])
                 if rel is not None and (best is None or (not best.strong, best.steps) > (not rel.strong, rel.steps)):
                     best = rel
             if best is not None:
@@ -257,7 +264,7 @@ class NounMatcher:
             strong.sort(key=lambda tr: (tr[1].steps, -sims[self.types.index(tr[0])]))
             t, rel = strong[0]
             rivals = [r for u, r in strong[1:] if r.steps == rel.steps]
-            return t, float(sims[self.types.index(t)]), rel, not rivals
+            return t, float(sims[self.types.index(t)]), rel, not rivals and rel.kind != "head"
         order = np.argsort(-sims)
         k = int(order[0])
         sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0

@@ -316,6 +316,8 @@ def polarity(text: str) -> Polarity:
 _FILLER = {"the", "a", "an", "object", "it", "for", "from", "to", "with", "around", "of", "is", "are", "does", "do",
            "and", "but", "as", "much", "bit", "little", "even", "way", "please", "both", "all", "lot", "one", "next",
            "time", "can", "be", "should", "get", "needs", "need", "goes", "go"}
+_EMPHASIS = {"especially", "particularly", "most", "above", "of", "all", "even", "mostly", "mainly", "definitely",
+             "certainly", "specially", "primarily"}
 _SAME_AS_BEFORE = {"so", "too", "also", "likewise", "well", "same", "either"}
 
 
@@ -323,9 +325,9 @@ def ellipsis(text: str) -> str | None:
     """What a clause that leaves out its verb says of the one before it ("..., the sofa less"):
     "same", "opposite", "less", "more", or None when it is a clause of its own."""
     words = [w for w in _words(text) if w.isalpha() or "'" in w]
-    content = [w for w in words if w not in _FILLER]
+    content = [w for w in words if w not in _FILLER and w not in _EMPHASIS]
     if not content or all(w in _SAME_AS_BEFORE for w in content):
-        return "same" if any(w in _SAME_AS_BEFORE for w in words) else None
+        return "same"        # "..., and from the sofa", "the cat most of all", "the toy too"
     if all(w in ("less", "fewer") for w in content):
         return "less"
     if all(w == "more" for w in content):
