@@ -67,6 +67,12 @@ def test_a_guessed_spelling_never_puts_in_a_negation():
     ("You missed the object by a whisker", -1),
     ("We're chucking the object out next week", +1),
     ("Would it be too much to ask for more space near the object?", -1),
+    ("The object was only inches from your wheel", -1),
+    ("You were right on top of the object", -1),
+    ("The object weighs a ton", +1),
+    ("The object is harmless", +1),
+    ("The object was planted last week and is still fragile", -1),     # a statement, no question
+    ("Don't underestimate how fragile the object is", -1),
     # a complaint said once is turned once
     ("That enormous loop around the object was not necessary", +1),
     # what the type is like, what the robot is told, what it is promised

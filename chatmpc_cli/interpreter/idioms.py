@@ -31,6 +31,10 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\bgive\s+" + _ANY + r"\s+(?:a\s+)?(?:wide|wider|big|bigger|broad)\s+birth\b", "berth"),   # a common slip
     (r"\bby\s+(?:a\s+few\s+|mere\s+|only\s+|just\s+)?(?:centimetres|centimeters|cm|inches|millimetres|millimeters"
      r"|mm|a\s+hair'?s?(?:\s+breadth)?|a\s+whisker|an\s+inch|a\s+fraction|a\s+hair's\s+width)\b", "near miss"),
+    (r"\b(?:inches|centimetres|centimeters|millimetres|millimeters|a\s+hair|a\s+whisker|a\s+foot)\s+(?:away\s+)?"
+     r"(?:from|off)\b", "near miss"),
+    (r"\bright\s+on\s+top\s+of\b", "too close to"),
+    (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
     # contact told of the last run
     (r"\b(?:ran|run|running|drove|driven|driving|bumped|crashed|banged|smashed|plowed|ploughed)\s+(?:right\s+)?"
      r"(?:into|over)\b(?!\s+to\b)", "hit"),

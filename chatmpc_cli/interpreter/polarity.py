@@ -60,7 +60,8 @@ _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive
           "disturb", "wake", "upset", "startle", "spook"}
 _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
-           "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap"}
+           "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
+           "tame", "docile", "friendly", "placid"}
 _FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 _WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
@@ -107,7 +108,8 @@ _CARELESS = {"reckless", "careless", "sloppy", "casual", "relaxed"}     # +1: be
 _NOT_OKAY = re.compile(r"\bnot (okay|ok|fine|alright|acceptable|allowed|good|necessary|needed|required|essential|"
                        r"called for|wanted)\b")
 # after a negation these turn it back: "don't hesitate to get close" asks to get close
-_CANCELS = {"hesitate", "hesitating", "fail", "failing", "forget", "forgetting", "neglect", "neglecting"}
+_CANCELS = {"hesitate", "hesitating", "fail", "failing", "forget", "forgetting", "neglect", "neglecting",
+            "underestimate", "overlook", "discount"}
 # "too little room", "so small a gap": not enough of it, whatever else the clause says
 _SCANT = {"small", "little", "narrow", "tight", "short", "tiny", "thin", "slim", "meagre", "meager", "skimpy",
           "scant", "minimal"}
@@ -120,7 +122,7 @@ _POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like"
 _QUESTION = {"how", "where", "what", "which", "who", "whose"}
 _CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
-            "was great", "was right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
+            "was great", "was right", "right gap", "right distance", "right amount", "exactly right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
 
 
 @dataclass(frozen=True)
@@ -221,13 +223,13 @@ def _complains(seg: list[str], k: int, excess: bool, past: bool) -> bool:
     return excess or (past and w not in _CARE)
 
 
-def _segment_votes(seg: list[str], request: bool = False) -> list[tuple[int, str]]:
+def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) -> list[tuple[int, str]]:
     """Signed direction words of one segment (between breaks) of a clause; ``request``
     for the if-clause of a polite request ("I'd be glad if you kept further")."""
     if seg[0] in _QUESTION and (len(seg) < 2 or seg[1] not in ("about", "if")):
         return []
-    if seg[0] in ("is", "was", "are", "were", "does", "did", "has"):
-        return []        # a yes/no question about the type
+    if opening and seg[0] in ("is", "was", "are", "were", "does", "did", "has"):
+        return []        # a yes/no question about the type (not "... and are still fragile")
     flip_all = any(w in _LESS for w in seg)
     modal = any(w in _MODALS for w in seg)
     past = not modal and not request and any(w in _PAST for w in seg)
@@ -305,7 +307,7 @@ def polarity(text: str) -> Polarity:
     polite = False
     for seg, lead in _segments(words):
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
-            votes.extend(_segment_votes(seg, request=lead == "if"))
+            votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in _POLITE for w in seg)
     cues = tuple(f"{'+' if s > 0 else '-'}{w}" for s, w in votes)
     if not votes or (any(s > 0 for s, _ in votes) and any(s < 0 for s, _ in votes)):
