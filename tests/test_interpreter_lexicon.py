@@ -115,3 +115,9 @@ def test_a_synonym_through_the_nouns_first_meaning_is_marked_main(wn):
     assert Lexical(wn, ("sofa",)).relations("couch")["sofa"].main
     # "case" means the display case only in a later sense: not what the word mostly means
     assert not Lexical(wn, ("display case",)).relations("case")["display case"].main
+
+
+@pytest.mark.parametrize("noun, place", [("school", True), ("kitchen", True), ("airport", True), ("yard", True),
+                                         ("desk", False), ("fence", False), ("student", False), ("bench", False)])
+def test_a_place_is_told_from_a_thing(wn, noun, place):
+    assert Lexical(wn, ("student",)).is_place(noun) == place

@@ -36,8 +36,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\bright\s+on\s+top\s+of\b", "too close to"),
     (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
     # contact told of the last run
-    (r"\b(?:ran|run|running|drove|driven|driving|bumped|crashed|banged|smashed|plowed|ploughed)\s+(?:right\s+)?"
-     r"(?:into|over)\b(?!\s+to\b)", "hit"),
+    (r"\b(you|robot|it)\s+((?:almost|nearly|practically|just\s+about|all\s+but)\s+)?(?:ran|drove|bumped|crashed"
+     r"|banged|smashed|plowed|ploughed)\s+(?:right\s+)?(?:into|over)\b(?!\s+to\b)", r"\1 \2hit"),
     (r"\bjust\s+about\s+(?=\w+ed\b|hit\b)", "almost "),
     # what is to become of it: it does not matter
     (r"\b(?:throwing|throw|thrown|threw|chucking|chuck|chucked)(?:\s+" + _ANY + r")?\s+(?:out|away)\b", "junk"),

@@ -62,6 +62,8 @@ _SCENE = {"robot", "goal", "start", "path", "route", "way", "trip", "run", "tria
           "door", "doorway", "room", "house", "home", "place", "area", "spot", "hall", "hallway", "corridor",
           "kitchen", "office", "garden", "yard", "building", "side", "left", "right", "middle", "edge", "centre",
           "center", "end", "front", "back", "time", "distance", "gap", "space", "margin", "clearance", "speed"}
+_PLACES = {"building", "room", "location", "facility", "establishment", "place of business", "passage", "universe",
+           "geographical area"}
 _CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "because"}
 _SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
                   "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
@@ -154,6 +156,14 @@ class Lexical:
             self._type_ancestors[type_name] = above or None
             self._type_extra[type_name] = extra
         return self._type_ancestors[type_name]
+
+    def is_place(self, noun: str) -> bool:
+        """Does the noun mostly mean a place the robot is in ("the school", "this kitchen",
+        "the world"), not a thing it passes?"""
+        meanings, extra = self._meanings(noun, first_only=True)
+        if not meanings or extra:
+            return False
+        return any(self.wordnet.synset(o).words[0] in _PLACES for o in self.wordnet.ancestors(meanings[0], 6))
 
     def judges(self, noun: str, type_name: str) -> bool:
         """Does WordNet know both words whole (not only by their last word)?"""
@@ -287,8 +297,12 @@ class NounMatcher:
         if not cands:
             return []
         out = []
+        lexical = self.lexical
         for (start, end, words), sims in zip(cands, self.similarities([c[2] for c in cands])):
             found = self.match(words, sims)
+            if found is not None and not (found[2] is not None and found[2].strong) and (
+                    lexical is not None and lexical.is_place(words)):
+                found = None      # near a type in the model's space, but a place: "the school", not the student
             if found is not None:
                 t, sim, rel, sure = found
                 out.append(Mention(t, start, end, words, "near", sim, rel.says(t) if rel else "", sure))

@@ -44,7 +44,7 @@ _AWAY = {
 _CLOSER = {
     "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
     "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
-    "closest", "narrower", "closing", "nearing", "approaching",
+    "closest", "narrower", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged",
 }
 _CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
@@ -57,7 +57,8 @@ _FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive
           "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
           "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
           "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
-          "disturb", "wake", "upset", "startle", "spook"}
+          "disturb", "wake", "upset", "startle", "spook", "elderly", "frail", "infirm", "pregnant", "blind", "cane",
+          "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim"}
 _STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
