@@ -186,7 +186,8 @@ class Lexical:
             best = None
             for o in mine.keys() & theirs.keys():
                 rel = self._relation(mine[o], theirs[o], o, o == meanings[0] and not extra)
-                if rel is None and extra and mine[o] == 1 and theirs[o] <= 1 + self._type_extra[t]:
+                head = extra and mine[o] == 1 and theirs[o] <= 1 + self._type_extra[t]
+                if rel is None and head:
                     # known by its last word, and the type is one ("thorny shrubs": a rose is a shrub;
                     # "coffee table", "glass table"): likely, never sure
                     rel = Relation("head", mine[o] + theirs[o], self.wordnet.synset(o).words[0])

@@ -31,99 +31,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .cues import (  # the words this layer reads
+    AWAY, BREAKS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT, COPULA, DISPOSE, EMPHASIS,
+    EXCESS_CLAUSE, EXCESS_NEXT, FILLER, FRAIL, FRAIL_VERBS, LESS, LOCATIVE, MODALS, MODIFIED, NEAR_MISS,
+    NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, ROOM, SAME_AS_BEFORE,
+    SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, UN_WORDS, WORRY,
+)
 from .idioms import plain
 
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
-
-_AWAY = {
-    "far", "farther", "further", "furthest", "farthest", "wide", "wider", "widely", "away", "clear", "clearer",
-    "back", "berth", "room", "space", "distance", "distant", "gap", "margin", "clearance", "detour", "detours",
-    "arc", "loop", "swerve", "avoid", "avoiding", "apart", "separate", "leeway", "buffer", "distances",
-    "crept", "crawled", "creep", "crawl", "tiptoed",
-}
-_CLOSER = {
-    "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
-    "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
-    "closest", "narrower", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged",
-}
-_CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
-         "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
-         "worried", "frightened", "dangerous", "risky", "fright", "fear", "scares", "scare", "frightens",
-         "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary",
-         "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches"}
-# what the type is like: only negation turns these around ("it isn't fragile")
-_FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
-          "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
-          "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
-          "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
-          "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
-          "disturb", "wake", "upset", "startle", "spook", "elderly", "frail", "infirm", "pregnant", "blind", "cane",
-          "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim"}
-_STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
-           "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
-           "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
-           "tame", "docile", "friendly", "placid"}
-_FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
-                "startle", "spook"}
-_WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
-          "frightens", "terrifies", "terrified", "unnerves", "alarms", "bothers", "panics", "scary"}
-_CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
-            "touching", "bumping", "hitting", "scraping", "grazing", "knocking", "crashing", "rubbing", "tapping"}
-_CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "crashed", "rubbed", "tapped",
-                 "nudged", "rammed", "clipped", "brushed", "skimmed", "rattled", "smacked", "struck"}
-_DISPOSE = {"throw", "throwing", "thrown", "threw", "put", "putting", "give", "giving", "given", "gave", "tidy",
-            "tidied", "packed", "pack", "stored", "store", "took", "take", "taken", "fade", "fades", "wear", "worn"}
-_NEAR_MISS = {"almost", "nearly", "practically", "barely", "narrowly"}
-_LOCATIVE = {"near", "nearby"}
-# what state a thing is in, said after "is" / "'s" (and words such as "switched", "now"): "the stove's off"
-_STATE = {"off": +1, "cold": +1, "cool": +1, "empty": +1, "parked": +1, "locked": +1, "stopped": +1, "idle": +1,
-          "unplugged": +1, "strapped": +1, "secured": +1, "chained": +1, "tethered": +1, "fenced": +1,
-          "caged": +1, "fastened": +1, "buckled": +1, "stable": +1, "steady": +1,
-          "on": -1, "running": -1, "moving": -1, "leaking": -1, "loose": -1, "wet": -1, "slippery": -1,
-          "spinning": -1, "lit": -1, "boiling": -1, "overflowing": -1, "unsteady": -1, "live": -1, "charged": -1}
-_COPULA = {"is", "are", "was", "were", "be", "been", "stays", "remains", "looks", "seems", "it's", "that's"}
-_STATE_BETWEEN = {"switched", "turned", "completely", "fully", "still", "already", "now", "all", "stone", "very",
-                  "totally", "safely", "securely", "firmly", "properly", "powered", "shut", "really", "quite"}
-_PREDICATE_END = {"", ",", ";", ".", "!", "?", "and", "now", "again", "still", "so", "but", "right", "today",
-                  "anyway", "too", "at", "for", "in", "into", "to", "up", "down", "tight", "there"}
-_NEAR_MISS_PAST = {"avoided", "missed", "dodged", "escaped", "cleared"}   # "nervous near it": a place, when another word gives the direction
-
-_NEGATORS = {"not", "never", "no", "nor", "without", "nowhere", "nothing", "neither", "cannot", "stop", "quit",
-             "stopping", "avoid", "avoiding", "refrain"}
-_UN_WORDS = {"unsafe": -1, "unnecessary": +1, "unimportant": +1, "unbreakable": +1, "unstable": -1}
-_BREAKS = {",", ";", ":", ".", "!", "?", "but", "if", "when", "because", "since", "though", "although", "while",
-           "unless", "as", "otherwise", "whereas", "yet", "and", "then", "so"}
-# excess: in the whole clause, or ("so", "that", "too") when it modifies the next word
-_EXCESS_CLAUSE = {"overly", "excessively", "pointless", "pointlessly", "needless", "needlessly", "unnecessarily",
-                  "ridiculous", "miles", "halfway", "why", "waste", "wasting", "wasted", "forever", "silly", "absurd",
-                  "dangerously", "uncomfortably", "awfully", "scarily", "alarmingly"}
-_EXCESS_NEXT = {"so", "that", "such", "too", "this"}
-_MODIFIED = {"much", "many", "far", "wide", "big", "huge", "long", "large", "fine", "very", "a", "an"}
-_LESS = {"less", "fewer", "smaller", "shorter", "reduce", "reduced", "shrink", "decrease", "lower", "narrower",
-         "narrow", "tinier", "minimal", "minimum"}
-_PAST = {"went", "passed", "came", "got", "kept", "left", "made", "gave", "drove", "stayed", "swung", "steered",
-         "took", "were", "was", "crawled", "crept", "circled"}
-_MODALS = {"can", "could", "may", "might", "should", "would", "will", "need", "must", "shall", "have", "please",
-           "prefer", "rather", "wish", "want", "i'd", "you'd", "we'd", "it'd"}
-_CARELESS = {"reckless", "careless", "sloppy", "casual", "relaxed"}     # +1: be less careful
-_NOT_OKAY = re.compile(r"\bnot (okay|ok|fine|alright|acceptable|allowed|good|necessary|needed|required|essential|"
-                       r"called for|wanted)\b")
-# after a negation these turn it back: "don't hesitate to get close" asks to get close
-_CANCELS = {"hesitate", "hesitating", "fail", "failing", "forget", "forgetting", "neglect", "neglecting",
-            "underestimate", "overlook", "discount"}
-# "too little room", "so small a gap": not enough of it, whatever else the clause says
-_SCANT = {"small", "little", "narrow", "tight", "short", "tiny", "thin", "slim", "meagre", "meager", "skimpy",
-          "scant", "minimal"}
-_SCANT_BEFORE = {"too", "so", "very", "way", "really", "pretty", "quite", "rather", "such", "awfully"}
-_ROOM = {"room", "space", "distance", "gap", "margin", "clearance", "berth", "buffer", "leeway", "spacing", "arc"}
-_THAN_NEEDED = {"necessary", "needed", "needs", "need", "required", "i'd", "you'd", "it"}
-_NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "our", "same", "next", "there's", "is"}
-_POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
-           "mind", "wonderful", "glad", "helpful"}
-_QUESTION = {"how", "where", "what", "which", "who", "whose"}
-_CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
-            "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
-            "was great", "was right", "right gap", "right distance", "right amount", "exactly right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
 
 
 @dataclass(frozen=True)
@@ -142,18 +58,18 @@ def _words(text: str) -> list[str]:
 def _state(words: list[str], k: int) -> int:
     """The sign of a state word said of the type ("is switched off" +1, "is running" -1), else 0."""
     w = words[k]
-    if w not in _STATE or (w in ("on", "off") and (words[k + 1] if k + 1 < len(words) else "") not in _PREDICATE_END):
+    if w not in STATE or (w in ("on", "off") and (words[k + 1] if k + 1 < len(words) else "") not in PREDICATE_END):
         return 0
     j = k - 1
-    while j >= 0 and words[j] in _STATE_BETWEEN | {"not"}:
+    while j >= 0 and words[j] in STATE_BETWEEN | {"not"}:
         j -= 1
-    return _STATE[w] if j >= 0 and (words[j] in _COPULA or words[j].endswith("'s")) else 0
+    return STATE[w] if j >= 0 and (words[j] in COPULA or words[j].endswith("'s")) else 0
 
 
 def _base(words: list[str], k: int) -> int:
     """The direction of words[k] on its own (0 for none)."""
     w = words[k]
-    if w in _STATE:
+    if w in STATE:
         return _state(words, k)
     nxt = words[k + 1] if k + 1 < len(words) else ""
     if w == "far" and nxt in ("too", "more", "less", "better", "worse"):
@@ -161,25 +77,25 @@ def _base(words: list[str], k: int) -> int:
     if w == "fine":
         return +1 if k > 0 and words[k - 1] in ("too", "so", "that", "very") else 0
     prev = words[k - 1] if k > 0 else ""
-    if w == "room" and prev in _NOT_SPACE:
+    if w == "room" and prev in NOT_SPACE:
         return 0
-    if w in _CONTACT and prev in ("the", "a", "slightest", "any", "one", "light"):
+    if w in CONTACT and prev in ("the", "a", "slightest", "any", "one", "light"):
         return 0
-    if w in _LOCATIVE and prev in ("is", "are", "it's", "sits", "stands"):
+    if w in LOCATIVE and prev in ("is", "are", "it's", "sits", "stands"):
         return 0
-    if w in _FRAIL_VERBS and (words[0] in ("do", "never", "please", "not") or _ordered_not(words, k)):
+    if w in FRAIL_VERBS and (words[0] in ("do", "never", "please", "not") or _ordered_not(words, k)):
         return +1    # "don't scratch it", "you mustn't wake him": an order about contact, not what it is like
-    if w == "away" and any(v in _DISPOSE for v in words[max(0, k - 3):k]):
+    if w == "away" and any(v in DISPOSE for v in words[max(0, k - 3):k]):
         return 0     # "we throw them away anyway": what happens to it, not a distance
     if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
         return -1    # "out of your way"
     if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
         return 0     # "would you mind passing": a polite request, no care
-    if w in _AWAY or w in _CARE or w in _FRAIL:
+    if w in AWAY or w in CARE or w in FRAIL:
         return -1
-    if w in _STURDY or w.endswith("proof") and len(w) > 7:
+    if w in STURDY or w.endswith("proof") and len(w) > 7:
         return +1        # sturdy, and bulletproof, shatterproof, childproof ...
-    if w in _CLOSER or w in _CONTACT or w in _CARELESS:
+    if w in CLOSER or w in CONTACT or w in CARELESS:
         return +1
     return 0
 
@@ -201,9 +117,9 @@ def _segments(words: list[str]) -> list[tuple[list[str], str]]:
     """The clause cut at its conjunctions and punctuation, each piece with the word before it."""
     out, cur, lead = [], [], ""
     for k, w in enumerate(words):
-        if w == "so" and k + 1 < len(words) and (_base(words, k + 1) or words[k + 1] in _MODIFIED):
+        if w == "so" and k + 1 < len(words) and (_base(words, k + 1) or words[k + 1] in MODIFIED):
             cur.append(w)     # "so far", "so much": excess, not "so keep clear"
-        elif w in _BREAKS:
+        elif w in BREAKS:
             if cur:
                 out.append((cur, lead))
             cur, lead = [], w
@@ -217,47 +133,47 @@ def _segments(words: list[str]) -> list[tuple[list[str], str]]:
 def _complains(seg: list[str], k: int, excess: bool, past: bool) -> bool:
     """Does the segment complain of too much of seg[k] ("too close", "you kept a huge distance")?"""
     w = seg[k]
-    if w in _FRAIL or w in _STURDY:
+    if w in FRAIL or w in STURDY:
         return False
-    if w in _WORRY:
+    if w in WORRY:
         return k > 0 and seg[k - 1] in ("too", "so")
-    return excess or (past and w not in _CARE)
+    return excess or (past and w not in CARE)
 
 
 def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) -> list[tuple[int, str]]:
     """Signed direction words of one segment (between breaks) of a clause; ``request``
     for the if-clause of a polite request ("I'd be glad if you kept further")."""
-    if seg[0] in _QUESTION and (len(seg) < 2 or seg[1] not in ("about", "if")):
+    if seg[0] in QUESTION and (len(seg) < 2 or seg[1] not in ("about", "if")):
         return []
     if opening and seg[0] in ("is", "was", "are", "were", "does", "did", "has"):
         return []        # a yes/no question about the type (not "... and are still fragile")
-    flip_all = any(w in _LESS for w in seg)
-    modal = any(w in _MODALS for w in seg)
-    past = not modal and not request and any(w in _PAST for w in seg)
-    excess = any(w in _EXCESS_CLAUSE for w in seg) or any(
-        seg[k] in _EXCESS_NEXT and (_base(seg, k + 1) or seg[k + 1] in _MODIFIED) for k in range(len(seg) - 1)
-    ) or any(seg[k] == "than" and seg[k + 1] in _THAN_NEEDED for k in range(len(seg) - 1))
+    flip_all = any(w in LESS for w in seg)
+    modal = any(w in MODALS for w in seg)
+    past = not modal and not request and any(w in PAST for w in seg)
+    excess = any(w in EXCESS_CLAUSE for w in seg) or any(
+        seg[k] in EXCESS_NEXT and (_base(seg, k + 1) or seg[k + 1] in MODIFIED) for k in range(len(seg) - 1)
+    ) or any(seg[k] == "than" and seg[k + 1] in THAN_NEEDED for k in range(len(seg) - 1))
     enough = "enough" in seg
-    scant = any(seg[k] in _SCANT_BEFORE and seg[k + 1] in _SCANT for k in range(len(seg) - 1))
+    scant = any(seg[k] in SCANT_BEFORE and seg[k + 1] in SCANT for k in range(len(seg) - 1))
     votes: list[tuple[int, str]] = []
     negation: int | None = None     # index of the pending negator
     last_flipped = -2
     k = 0
     while k < len(seg):
         w = seg[k]
-        if w in _UN_WORDS:
-            votes.append((_UN_WORDS[w] * (-1 if negation is not None else 1), w))
+        if w in UN_WORDS:
+            votes.append((UN_WORDS[w] * (-1 if negation is not None else 1), w))
             negation = None
-        elif w == "not" and votes and _NOT_OKAY.match(" ".join(seg[k:k + 2])):
+        elif w == "not" and votes and NOT_OKAY.match(" ".join(seg[k:k + 2])):
             if not (excess or past):     # "such a big arc was not needed" complains once, not twice
                 votes = [(-s, v) for s, v in votes]     # "closer than that is not okay"
             k += 1
-        elif w in _CANCELS and negation is not None:
+        elif w in CANCELS and negation is not None:
             negation = None      # "don't hesitate to", "never fail to"
-        elif scant and w in _ROOM:
+        elif scant and w in ROOM:
             votes.append((-1, w))
             negation = None
-        elif w in _NEGATORS:
+        elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None and not excess else +1, w))
                 if negation is not None:
@@ -265,19 +181,19 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
                     k += 1
                     continue
             negation = k
-        elif w in _CONTACT_PAST and k > 0 and seg[k - 1] in _NEAR_MISS | {"you", "it", "robot", "almost"}:
+        elif w in CONTACT_PAST and k > 0 and seg[k - 1] in NEAR_MISS | {"you", "it", "robot", "almost"}:
             votes.append((-1 if negation is None else +1, w))
             negation = None
-        elif w in _NEAR_MISS_PAST and k > 0 and seg[k - 1] in _NEAR_MISS | {"just"}:
+        elif w in NEAR_MISS_PAST and k > 0 and seg[k - 1] in NEAR_MISS | {"just"}:
             votes.append((-1, f"{seg[k - 1]} {w}"))      # "you barely avoided it"
             negation = None
-        elif w in ("close", "near") and k + 2 < len(seg) and seg[k + 1] == "to" and seg[k + 2] in _CONTACT:
+        elif w in ("close", "near") and k + 2 < len(seg) and seg[k + 1] == "to" and seg[k + 2] in CONTACT:
             votes.append((-1, f"{w} to {seg[k + 2]}"))
             k += 2
         elif (sign := _base(seg, k)) != 0:
-            if w in _CONTACT and k > 0 and seg[k - 1] in _NEAR_MISS:
+            if w in CONTACT and k > 0 and seg[k - 1] in NEAR_MISS:
                 sign, negated = -1, False
-            elif w in _CONTACT and negation is not None and _assures(seg, k, negation):
+            elif w in CONTACT and negation is not None and _assures(seg, k, negation):
                 sign, negation = +1, None
             else:
                 negated = negation is not None or last_flipped == k - 1
@@ -289,17 +205,17 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         k += 1
     if flip_all:
         votes = [(-s, v) for s, v in votes]
-    if any(w in _WORRY for _, w in votes):
-        votes = [(s, w) for s, w in votes if w in _WORRY]
+    if any(w in WORRY for _, w in votes):
+        votes = [(s, w) for s, w in votes if w in WORRY]
     elif len(votes) > 1:
-        votes = [(s, w) for s, w in votes if w not in _LOCATIVE] or votes
+        votes = [(s, w) for s, w in votes if w not in LOCATIVE] or votes
     return votes
 
 
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
     low = " ".join(_words(text))
-    if any(re.search(rf"\b{phrase}\b", low) for phrase in _CONTENT):
+    if any(re.search(rf"\b{phrase}\b", low) for phrase in CONTENT):
         return Polarity(0, ("=content",), content=True)
     if re.search(r"\b(near miss|close call|close shave)\b", low):
         return Polarity(-1, ("-near miss",))
@@ -309,27 +225,21 @@ def polarity(text: str) -> Polarity:
     for seg, lead in _segments(words):
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
-        polite = any(w in _POLITE for w in seg)
+        polite = any(w in POLITE for w in seg)
     cues = tuple(f"{'+' if s > 0 else '-'}{w}" for s, w in votes)
     if not votes or (any(s > 0 for s, _ in votes) and any(s < 0 for s, _ in votes)):
         return Polarity(0, cues)
     return Polarity(votes[0][0], cues)
 
 
-_FILLER = {"the", "a", "an", "object", "it", "for", "from", "to", "with", "around", "of", "is", "are", "does", "do",
-           "and", "but", "as", "much", "bit", "little", "even", "way", "please", "both", "all", "lot", "one", "next",
-           "time", "can", "be", "should", "get", "needs", "need", "goes", "go"}
-_EMPHASIS = {"especially", "particularly", "most", "above", "of", "all", "even", "mostly", "mainly", "definitely",
-             "certainly", "specially", "primarily"}
-_SAME_AS_BEFORE = {"so", "too", "also", "likewise", "well", "same", "either"}
 
 
 def ellipsis(text: str) -> str | None:
     """What a clause that leaves out its verb says of the one before it ("..., the sofa less"):
     "same", "opposite", "less", "more", or None when it is a clause of its own."""
     words = [w for w in _words(text) if w.isalpha() or "'" in w]
-    content = [w for w in words if w not in _FILLER and w not in _EMPHASIS]
-    if not content or all(w in _SAME_AS_BEFORE for w in content):
+    content = [w for w in words if w not in FILLER and w not in EMPHASIS]
+    if not content or all(w in SAME_AS_BEFORE for w in content):
         return "same"        # "..., and from the sofa", "the cat most of all", "the toy too"
     if all(w in ("less", "fewer") for w in content):
         return "less"
@@ -343,6 +253,6 @@ def ellipsis(text: str) -> str | None:
 def comparative(text: str) -> str | None:
     """"less" or "more" when the clause asks for less or more of something."""
     words = set(_words(text))
-    if words & _LESS:
+    if words & LESS:
         return "less"
     return "more" if "more" in words else None
