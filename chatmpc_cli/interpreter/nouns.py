@@ -14,7 +14,9 @@ type are compared with the types in two ways:
   "type" and "the type" (and to the type's aliases), averaged.
 
 A noun WordNet relates to a type and at least ``FLOOR_SIMILARITY`` from it is
-read as that type, sure.  Without such a relation the similarity alone
+read as that type, sure; so is a noun whose first physical meaning *is* one of the
+type's, however far the sentence model puts them ("vitrine", "gramps": words it
+hardly knows).  Without such a relation the similarity alone
 decides, and it is trusted less: at least ``MAP_SIMILARITY`` (and clearly
 nearer that type than any other) is sure, and so is ``ASK_SIMILARITY`` and more
 ``CLEAR_MARGIN`` nearer it than any other where WordNet cannot judge (it knows
@@ -45,6 +47,7 @@ CLEAR_MARGIN = 0.35       # where WordNet cannot judge, this far nearer one type
 FLOOR_SIMILARITY = 0.3    # a WordNet relation is trusted down to this similarity
 BROADER_LIMIT = 100       # a broader word stands for one type only if this few meanings lie below it
 KIN_LIMIT = 250           # kin: two kinds of one thing this specific
+TYPE_MEANINGS = 2         # a type's most frequent physical meanings that count
 STEPS = 3                 # how far up WordNet's hierarchy a relation is looked for
 
 _OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that", "these", "those",
@@ -54,24 +57,46 @@ _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", 
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
              "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}
-_STRONG = ("synonym", "narrower", "broader")
-_SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}"}
+SCENE_COUNT = 6           # an example word this frequent (pronoun copies included) is a word of the scene
+_SCENE = {"robot", "goal", "start", "path", "route", "way", "trip", "run", "trial", "turn", "corner", "floor", "wall",
+          "door", "doorway", "room", "house", "home", "place", "area", "spot", "hall", "hallway", "corridor",
+          "kitchen", "office", "garden", "yard", "building", "side", "left", "right", "middle", "edge", "centre",
+          "center", "end", "front", "back", "time", "distance", "gap", "space", "margin", "clearance", "speed"}
+_PLACES = {"building", "room", "location", "facility", "establishment", "place of business", "passage", "universe",
+           "geographical area"}
+_CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "because"}
+_SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
+                  "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
+                  "likes", "hates", "minds", "doesn't", "won't", "would", "should", "could"}
+_STRONG = ("synonym", "narrower", "broader", "head")
+_SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}",
+         "head": "a {apex}, as the {} is"}
+
+
+def scene_words(example_counts: Mapping[str, int]) -> set[str]:
+    """Words that never name a type: the scene's (robot, goal, path, room, the kitchen it is
+    in) and those said again and again in the hand-written examples (distance, gap, way ...);
+    a noun an example mentions once or twice ("the oven", "my grandfather") may still be one."""
+    return _SCENE | {w for w, n in example_counts.items() if n >= SCENE_COUNT}
 
 
 def noun_candidates(text: str, taken: Collection[int], dictionary: Collection[str]) -> list[tuple[int, int, str]]:
-    """Runs of one or two unknown words after an opener: (start, end) token range and text."""
+    """Runs of one or two unknown words after an opener, or starting a clause as its subject
+    ("Gramps is fine with it"): (start, end) token range and text."""
     tokens = _tokenize(text)
     out = []
-    k = 1
+    k = 0
     while k < len(tokens):
         tok = tokens[k]
-        opener = tokens[k - 1].low in _OPENERS
-        if opener and k not in taken and _unknown(tok.low, dictionary):
+        if k not in taken and _unknown(tok.low, dictionary):
             end = k + 1
             if end < len(tokens) and end not in taken and _unknown(tokens[end].low, dictionary):
                 end += 1
-            out.append((k, end, text[tok.start:tokens[end - 1].end]))
-            k = end
+            starts = k == 0 or tokens[k - 1].low in _CLAUSE_STARTS
+            subject = starts and end < len(tokens) and tokens[end].low in _SUBJECT_VERBS
+            if k and tokens[k - 1].low in _OPENERS or subject:
+                out.append((k, end, text[tok.start:tokens[end - 1].end]))
+                k = end
         k += 1
     return out
 
@@ -87,13 +112,14 @@ class Relation:
     kind: str                 # synonym, narrower (the noun is a kind of the type), broader, kin
     steps: int
     apex: str                 # the meaning where they meet
+    main: bool = False        # through the noun's first physical meaning (what the word mostly means)
 
     @property
     def strong(self) -> bool:
         return self.kind in _STRONG
 
     def says(self, type_name: str) -> str:
-        return _SAYS[self.kind].format(type_name)
+        return _SAYS[self.kind].format(type_name, apex=self.apex)
 
 
 class Lexical:
@@ -103,6 +129,7 @@ class Lexical:
         self.wordnet = wordnet
         self.types = tuple(types)
         self._type_ancestors: dict[str, dict[int, int] | None] = {}
+        self._type_extra: dict[str, int] = {}        # 1 when WordNet knows the type by its last word only
 
     def _meanings(self, words: str, first_only: bool) -> tuple[list[int], int]:
         """The physical meanings of a word or compound, and 1 when only its last word was found
@@ -117,11 +144,26 @@ class Lexical:
         return [], 0
 
     def _ancestors_of_type(self, type_name: str) -> dict[int, int] | None:
+        """The type's first ``TYPE_MEANINGS`` physical meanings and what lies above them (a
+        "radiator" is a car's and a room's; the room's is a heater), with the fewest steps to
+        each; not its rarer ones (a cat is no lion)."""
         if type_name not in self._type_ancestors:
-            meanings, extra = self._meanings(type_name, first_only=True)
-            self._type_ancestors[type_name] = (
-                {o: k + extra for o, k in self.wordnet.ancestors(meanings[0], STEPS).items()} if meanings else None)
+            meanings, extra = self._meanings(type_name, first_only=False)
+            above: dict[int, int] = {}
+            for m in meanings[:TYPE_MEANINGS]:
+                for o, k in self.wordnet.ancestors(m, STEPS).items():
+                    above[o] = min(above.get(o, 99), k + extra)
+            self._type_ancestors[type_name] = above or None
+            self._type_extra[type_name] = extra
         return self._type_ancestors[type_name]
+
+    def is_place(self, noun: str) -> bool:
+        """Does the noun mostly mean a place the robot is in ("the school", "this kitchen",
+        "the world"), not a thing it passes?"""
+        meanings, extra = self._meanings(noun, first_only=True)
+        if not meanings or extra:
+            return False
+        return any(self.wordnet.synset(o).words[0] in _PLACES for o in self.wordnet.ancestors(meanings[0], 6))
 
     def judges(self, noun: str, type_name: str) -> bool:
         """Does WordNet know both words whole (not only by their last word)?"""
@@ -143,7 +185,12 @@ class Lexical:
                 continue
             best = None
             for o in mine.keys() & theirs.keys():
-                rel = self._relation(mine[o], theirs[o], o)
+                rel = self._relation(mine[o], theirs[o], o, o == meanings[0] and not extra)
+                head = extra and mine[o] == 1 and theirs[o] <= 1 + self._type_extra[t]
+                if rel is None and head:
+                    # known by its last word, and the type is one ("thorny shrubs": a rose is a shrub;
+                    # "coffee table", "glass table"): likely, never sure
+                    rel = Relation("head", mine[o] + theirs[o], self.wordnet.synset(o).words[0])
                 if rel is not None and (best is None or (not best.strong, best.steps) > (not rel.strong, rel.steps)):
                     best = rel
             if best is not None:
@@ -153,10 +200,10 @@ class Lexical:
             out = {t: r for t, r in out.items() if t not in broader}
         return out
 
-    def _relation(self, i: int, j: int, apex: int) -> Relation | None:
+    def _relation(self, i: int, j: int, apex: int, main: bool) -> Relation | None:
         name = self.wordnet.synset(apex).words[0]
         if i == 0 and j == 0:
-            return Relation("synonym", 0, name)
+            return Relation("synonym", 0, name, main)
         if j == 0 and i <= 2:
             return Relation("narrower", i, name)
         below = self.wordnet.below(apex)
@@ -222,12 +269,13 @@ class NounMatcher:
     def match(self, noun: str, sims: np.ndarray) -> tuple[str, float, Relation | None, bool] | None:
         """The type a noun stands for: (type, similarity, WordNet's relation, sure), or None."""
         relations = self.lexical.relations(noun) if self.lexical is not None else {}
-        strong = [(t, r) for t, r in relations.items() if r.strong and sims[self.types.index(t)] >= FLOOR_SIMILARITY]
+        strong = [(t, r) for t, r in relations.items()
+                  if r.strong and (sims[self.types.index(t)] >= FLOOR_SIMILARITY or r.kind == "synonym" and r.main)]
         if strong:
             strong.sort(key=lambda tr: (tr[1].steps, -sims[self.types.index(tr[0])]))
             t, rel = strong[0]
             rivals = [r for u, r in strong[1:] if r.steps == rel.steps]
-            return t, float(sims[self.types.index(t)]), rel, not rivals
+            return t, float(sims[self.types.index(t)]), rel, not rivals and rel.kind != "head"
         order = np.argsort(-sims)
         k = int(order[0])
         sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0
@@ -250,8 +298,12 @@ class NounMatcher:
         if not cands:
             return []
         out = []
+        lexical = self.lexical
         for (start, end, words), sims in zip(cands, self.similarities([c[2] for c in cands])):
             found = self.match(words, sims)
+            if found is not None and not (found[2] is not None and found[2].strong) and (
+                    lexical is not None and lexical.is_place(words)):
+                found = None      # near a type in the model's space, but a place: "the school", not the student
             if found is not None:
                 t, sim, rel, sure = found
                 out.append(Mention(t, start, end, words, "near", sim, rel.says(t) if rel else "", sure))
