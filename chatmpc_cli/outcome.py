@@ -100,7 +100,7 @@ def _next(o: Outcome, updater, state, update_constant) -> str:
     bound = " (its bound)" if g in (GAMMA_MIN, GAMMA_MAX) else ""
     text = f"Asking again moves γ {o.gamma_after:.3g} → {g:.3g}{bound}"
     if updater.name == "adaptive":
-        text += "; if a step goes too far, say so and the next step is half as large"
+        text += "; if a step goes too far, say so and the next γ lies halfway (in log γ) back"
     return text + "."
 
 

@@ -126,36 +126,80 @@ def test_paper_prompts_give_the_papers_theta_sequence(name):
                                                 {"vase": 0.2, "toy": 0.8})]
 
 
-def test_adaptive_halves_the_exponent_each_time_the_marker_reverses():
+def test_adaptive_bisects_in_log_gamma_inside_its_bracket():
     markers = [{"toy": -1}, {"toy": +1}, {"toy": -1}, {"toy": +1}]
     path, state = run("adaptive", markers, {"toy": 0.4}, {"toy": 2.0})
     assert [p["toy"] for p in path] == pytest.approx([0.4, 0.2, 0.2 * 2**0.5, 0.2 * 2**0.25, 0.2 * 2**0.375])
-    assert state["toy"] == AdaptiveStep(last=+1, exponent=0.125, run=1)
+    assert (state["toy"].low, state["toy"].high) == pytest.approx((0.2 * 2**0.25, 0.2 * 2**0.5))
+    assert state["toy"].last == +1 and state["toy"].exponent == pytest.approx(0.125)
     paper, _ = run("paper", markers, {"toy": 0.4}, {"toy": 2.0})
     assert [p["toy"] for p in paper] == pytest.approx([0.4, 0.2, 0.4, 0.2, 0.4])     # for ever
 
 
-def test_adaptive_steps_grow_back_when_the_wish_lies_beyond_the_bracket():
-    # reversal (step halves), then the same direction three times: the third leaves the bracket
-    markers = [{"toy": -1}, {"toy": +1}, {"toy": +1}, {"toy": +1}, {"toy": +1}]
-    path, state = run("adaptive", markers, {"toy": 0.1}, {"toy": 2.0})
-    ratios = [b["toy"] / a["toy"] for a, b in zip(path, path[1:])]
-    assert ratios == pytest.approx([0.5, 2**0.5, 2**0.5, 2.0, 2.0])
-    assert state["toy"].exponent == 1.0
+def halving_on_reversal(gamma, markers, d=2.0):
+    """The adaptive rule before brackets: the exponent halves when the marker reverses, and
+    doubles back (up to 1) after more than two prompts the same way."""
+    path, last, e, run_ = [gamma], 0, 1.0, 0
+    for s in markers:
+        if last == -s:
+            e, run_ = e / 2, 1
+        else:
+            run_ += 1
+            e = min(1.0, 2 * e) if last == s and run_ > 2 else e
+        last, gamma = s, gamma * d ** (s * e)
+        path.append(gamma)
+    return path
+
+
+def test_adaptive_reaches_a_band_between_grid_points_in_fewer_prompts_than_halving_did():
+    """Clearance -log(gamma), a band that needs gamma in [0.21, 0.225] (between the paper's
+    0.2 and 0.4): the bracket bisects after every answer, the old rule only on reversals."""
+    def prompts(step):
+        theta, markers = {"t": 0.4}, []
+        for k in range(12):
+            if 0.21 <= theta["t"] <= 0.225:
+                return k, markers
+            markers.append(-1 if theta["t"] > 0.225 else +1)
+            theta = step(theta, markers)
+        return None, markers
+
+    state = {}
+
+    def bracket(theta, markers):
+        new, state["s"], _ = get_updater("adaptive").update(theta, {"t": markers[-1]}, {"t": 2.0}, state.get("s"))
+        return new
+
+    new_k, _ = prompts(bracket)
+    old_k, _ = prompts(lambda theta, markers: {"t": halving_on_reversal(0.4, markers)[-1]})
+    assert (new_k, old_k) == (4, 5)
+
+
+def test_adaptive_drops_a_bracket_side_a_marker_contradicts_or_a_collapsed_bracket():
+    adaptive = get_updater("adaptive")
+    # "further" at 0.2 although "closer" was asked at 0.3: that side is stale; the paper's step
+    theta, state, _ = adaptive.update({"t": 0.2}, {"t": -1}, {"t": 2.0}, {"t": AdaptiveStep(+1, 0.5, 1, 0.3, 0.4)})
+    assert theta["t"] == pytest.approx(0.1) and (state["t"].low, state["t"].high) == (None, 0.2)
+    # still "closer" inside a bracket narrower than d**(1/8): the far side is given up
+    theta, state, _ = adaptive.update({"t": 0.305}, {"t": +1}, {"t": 2.0},
+                                      {"t": AdaptiveStep(+1, 0.1, 3, 0.3, 0.31)})
+    assert theta["t"] == pytest.approx(0.61) and (state["t"].low, state["t"].high) == (0.305, None)
 
 
 def test_adaptive_keeps_one_state_per_type():
     path, state = run("adaptive", [{"vase": -1, "toy": +1}, {"vase": +1, "toy": +1}],
                       {"vase": 0.4, "toy": 0.1})
     assert path[-1] == pytest.approx({"vase": 0.2 * 2**0.5, "toy": 0.4})
-    assert state["vase"].exponent == 0.5 and state["toy"].exponent == 1.0
+    assert state["vase"].exponent == pytest.approx(0.5) and state["toy"].exponent == 1.0
+    assert (state["vase"].low, state["vase"].high, state["toy"].low, state["toy"].high) == (0.2, 0.4, 0.2, None)
 
 
-@given(st.floats(min_value=-4.0, max_value=-0.1), st.floats(min_value=0.05, max_value=0.5))
+@given(st.floats(min_value=-4.0, max_value=-0.1), st.floats(min_value=0.09, max_value=0.5))
 @example(-0.1, 0.21)      # a band the paper's rule reaches only through the clamp at GAMMA_MAX
 def test_adaptive_reaches_any_band_of_a_monotone_response_and_paper_need_not(centre, width):
     """A monotone response c(gamma) = -log(gamma) and a user who says -1 below the band
-    and +1 above it: adaptive's bisection gets in; the paper's rule only visits 0.4 * 2**k."""
+    and +1 above it: adaptive's bisection gets in; the paper's rule only visits 0.4 * 2**k.
+    The band spans a ratio e**width in gamma, above d**(1/8) = e**0.087: a bracket narrower
+    than that is given up as stale (updater.COLLAPSED), so narrower bands are not promised."""
     low, high = -centre - width / 2, -centre + width / 2
 
     def reach(name, budget=40):
@@ -179,12 +223,16 @@ def test_adaptive_reaches_any_band_of_a_monotone_response_and_paper_need_not(cen
         assert reach("paper") is None
 
 
+SIDE = st.none() | st.floats(min_value=0.001, max_value=1.0)
+
+
 @given(st.sampled_from(UPDATER_NAMES), st.floats(min_value=0.001, max_value=1.0), st.sampled_from([-1, 1]),
        st.floats(min_value=1.01, max_value=4.0), st.integers(-1, 1), st.floats(min_value=1 / 64, max_value=1.0),
-       st.integers(0, 5))
-def test_no_updater_moves_gamma_against_its_marker(name, gamma, s, d, last, exponent, runs):
-    """Wherever gamma starts (even below GAMMA_MIN, as in an old profile) and whatever the state."""
-    state = {"t": AdaptiveStep(last, exponent, runs)}
+       st.integers(0, 5), SIDE, SIDE)
+def test_no_updater_moves_gamma_against_its_marker(name, gamma, s, d, last, exponent, runs, low, high):
+    """Wherever gamma starts (even below GAMMA_MIN, as in an old profile) and whatever the
+    state, a bracket that contradicts gamma included."""
+    state = {"t": AdaptiveStep(last, exponent, runs, low, high)}
     theta, new_state, _ = get_updater(name).update({"t": gamma}, {"t": s}, {"t": d}, state)
     assert theta["t"] <= gamma if s < 0 else theta["t"] >= gamma
     if GAMMA_MIN <= gamma:
@@ -193,8 +241,11 @@ def test_no_updater_moves_gamma_against_its_marker(name, gamma, s, d, last, expo
 
 
 def test_state_round_trips_and_bad_state_is_refused():
-    state = {"glass table": AdaptiveStep(-1, 0.25, 2)}
+    state = {"glass table": AdaptiveStep(-1, 0.25, 2), "vase": AdaptiveStep(1, 0.5, 1, 0.2, 0.4)}
     assert state_from_dict(state_to_dict(state)) == state
+    assert state_from_dict({"vase": {"last": -1, "exponent": 1.0, "run": 1}}) == {"vase": AdaptiveStep(-1, 1.0, 1)}
+    with pytest.raises(ValueError, match="updater_state.vase.low"):
+        state_from_dict({"vase": {"last": 1, "low": -0.2}})
     with pytest.raises(ValueError, match="updater_state.vase.exponent"):
         state_from_dict({"vase": {"last": 1, "exponent": 0, "run": 1}})
     with pytest.raises(ValueError, match="updater_state.vase.last"):

@@ -19,8 +19,8 @@ ENV_HELP = "Environment: A or B (shipped with ChatMPC, any case) or the path of 
 ENV_METAVAR = "NAME|FILE"
 MODEL_HELP = "Sentence model: a SentenceTransformer folder, or a name already in the local cache " \
              "(default: all-MiniLM-L6-v2, shipped). Nothing is ever downloaded."
-UPDATE_HELP = ("Parameter updater f_up: paper (θ ← d^s θ), additive (θ + d s) or adaptive (the paper's step, "
-               "halved for a type each time its marker reverses). Default: adaptive.")
+UPDATE_HELP = ("Parameter updater f_up: paper (θ ← d^s θ), additive (θ + d s) or adaptive (the paper's step "
+               "until a type is bracketed, then bisection in log γ). Default: adaptive.")
 UPDATE_CONSTANT_HELP = ("The update constant d for every type, instead of the environment's update_constant "
                         "(above 1 for paper and adaptive; a step in γ for additive, default 0.1).")
 

@@ -11,13 +11,17 @@ Three rules, each an :class:`Updater` with a name (``get_updater(name)``):
     theta <- theta + d * s, with d a step in gamma (``ADDITIVE_STEP`` unless a
     constant is given: an environment's update_constant is the paper's ratio).
 ``adaptive``
-    the paper's step until a type's marker reverses direction; then the
-    exponent of that type's step halves (gamma <- gamma * d**(s * e), e = 1,
-    1/2, 1/4, ...): a bisection in log gamma that brackets a monotone response
-    and reaches any band of it.  When the marker keeps its direction for more
-    than two prompts after a reversal, the wish lies outside the bracket (it
-    moved, or the response is not monotone) and the exponent doubles again,
-    up to 1.  The per-type state is an :class:`AdaptiveStep`.
+    remembers per type a bracket: ``low``, the gamma at which "closer" (+1)
+    was last asked (the wish lies above it), and ``high``, where "further"
+    (-1) was (the wish lies below).  With one side only known it takes the
+    paper's step, gamma * d**s; with both, the next gamma is their geometric
+    mean, a bisection in log gamma that reaches any band of a monotone
+    response (the paper's rule visits only gamma0 * d**k).  A side that a new
+    marker contradicts is dropped, and so is the far side of a bracket that
+    has shrunk below d**(1/8) with the user still asking (the wish moved:
+    another type's gamma changed the route, or a slip set that side).  A type
+    asked about once gets the paper's step d, so ``prompts/paper.txt`` gives
+    the paper's theta sequence.  The per-type state is an :class:`AdaptiveStep`.
 
 Every rule keeps gamma within [gamma_min, gamma_max] (theta.py), and none
 ever moves a gamma against its marker, wherever the gamma starts.
@@ -33,7 +37,7 @@ from ..theta import GAMMA_MAX, GAMMA_MIN
 
 MODES = ("multiplicative", "additive")
 ADDITIVE_STEP = 0.1
-MIN_EXPONENT = 1.0 / 64
+COLLAPSED = 1.0 / 8      # a bracket narrower than d ** COLLAPSED is given up
 
 
 def update_theta(
@@ -94,17 +98,22 @@ def check_constant(name: str, d: float, mode: str = "multiplicative") -> None:
 class AdaptiveStep:
     """What the adaptive rule remembers of one type."""
 
-    last: int = 0              # the last non-zero marker
-    exponent: float = 1.0      # the step is d ** exponent
-    run: int = 0               # prompts in the direction of ``last`` since it last reversed
+    last: int = 0                  # the last non-zero marker
+    exponent: float = 1.0          # the last step taken was d ** exponent
+    run: int = 0                   # prompts in the direction of ``last`` in a row
+    low: float | None = None       # gamma where +1 was asked: the wish lies above
+    high: float | None = None      # gamma where -1 was asked: the wish lies below
 
-    def after(self, s: int) -> "AdaptiveStep":
-        """The state once marker ``s`` (non-zero) is applied; its exponent is the step taken."""
-        if self.last == -s:
-            return AdaptiveStep(s, max(self.exponent / 2, MIN_EXPONENT), 1)
-        run = self.run + 1
-        grow = self.last == s and run > 2 and self.exponent < 1
-        return AdaptiveStep(s, min(1.0, self.exponent * 2) if grow else self.exponent, run)
+    def step(self, gamma: float, s: int, d: float) -> tuple[float, "AdaptiveStep"]:
+        """The proposed gamma (before the bounds) once marker ``s`` (non-zero) is asked at
+        ``gamma``, and the new state."""
+        low, high = (gamma, self.high) if s > 0 else (self.low, gamma)
+        if low is not None and high is not None and high / low < d ** COLLAPSED:
+            low, high = (low, None) if s > 0 else (None, high)    # contradicted or collapsed: the wish moved
+        proposed = math.sqrt(low * high) if low is not None and high is not None else gamma * d ** s
+        run = self.run + 1 if self.last == s else 1
+        exponent = abs(math.log(proposed / gamma) / math.log(d))
+        return proposed, AdaptiveStep(s, exponent, run, low, high)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -117,11 +126,17 @@ class AdaptiveStep:
         last, exponent, run = data.get("last", 0), data.get("exponent", 1.0), data.get("run", 0)
         if isinstance(last, bool) or last not in (-1, 0, 1):
             raise ValueError(f"field '{where}.last' must be -1, 0 or +1; got {last!r}")
-        if isinstance(exponent, bool) or not isinstance(exponent, (int, float)) or not (0 < exponent <= 1):
-            raise ValueError(f"field '{where}.exponent' must be a number in (0, 1]; got {exponent!r}")
+        if isinstance(exponent, bool) or not isinstance(exponent, (int, float)) or not 0 < exponent < math.inf:
+            raise ValueError(f"field '{where}.exponent' must be a positive number; got {exponent!r}")
         if isinstance(run, bool) or not isinstance(run, int) or run < 0:
             raise ValueError(f"field '{where}.run' must be a count; got {run!r}")
-        return cls(int(last), float(exponent), run)
+        sides = []
+        for name in ("low", "high"):
+            v = data.get(name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf):
+                raise ValueError(f"field '{where}.{name}' must be a positive gamma or null; got {v!r}")
+            sides.append(None if v is None else float(v))
+        return cls(int(last), float(exponent), run, *sides)
 
 
 UpdateState = Mapping[str, AdaptiveStep]
@@ -175,7 +190,7 @@ class AdditiveUpdater(Updater):
 
 class AdaptiveUpdater(Updater):
     name = "adaptive"
-    summary = "θ ← pow(d, e ⊙ s) ⊙ θ, e halving for a type each time its marker reverses"
+    summary = "θ ← pow(d, e ⊙ s) ⊙ θ until a type is bracketed, then the bracket's log-midpoint"
 
     def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX):
         state = dict(state or {})
@@ -189,10 +204,10 @@ class AdaptiveUpdater(Updater):
                 continue
             if s not in (-1, 1):
                 raise ValueError(f"marker entry for {t!r} must be -1, 0 or +1; got {marker.get(t)!r}")
-            d = float(update_constant[t])
+            d, gamma = float(update_constant[t]), float(theta[t])
             check_constant(t, d)
-            new_state[t] = state.get(t, AdaptiveStep()).after(s)
-            steps[t] = d ** new_state[t].exponent
+            proposed, new_state[t] = state.get(t, AdaptiveStep()).step(gamma, s, d)
+            steps[t] = (proposed / gamma) ** s
         new, notes = update_theta(theta, marker, {**dict(update_constant), **steps}, "multiplicative",
                                   gamma_min, gamma_max)
         return Update(new, new_state, notes)
