@@ -32,6 +32,10 @@ from .users import Behaviour, SimulatedUser, draw_user, load_phrase_bank
 
 TYPE_POOL = ("vase", "toy", "cat", "glass table", "plant", "chair", "lamp", "dog bed", "bike", "aquarium")
 ENV_KEY, USER_KEY, TALK_KEY = 1, 2, 3
+# A clearance below this (metres) is inside the margin, h < 0: a barrier violation.  Softened
+# steps (the barrier's rows relaxed because no plan met every decay condition over the
+# horizon) are counted apart: the robot can soften and still stay outside every margin.
+INSIDE_MARGIN = -1e-6
 
 
 @dataclass(frozen=True)
@@ -232,9 +236,15 @@ def run_loop(user: SimulatedUser, env: Environment, updater: str, settings: Stud
                       updater=updater, update_constant=settings.update_constant)
     trials = [_trial_record(session.run_trial(), user, None, None)]
     errors = reversals = questions = 0
+    at_bound: dict[str, int] = {}
+    gave_up = False
     while not trials[-1]["satisfied"] and len(trials) <= settings.budget:
         last = session.current_trials[-1].episode
-        said = user.says(last.min_clearance_by_type(), rng, bank, bool(last.reached_goal))
+        at_bound = _at_bound(at_bound, trials[-1], session.gamma)
+        said = user.says(last.min_clearance_by_type(), rng, bank, bool(last.reached_goal), at_bound)
+        if said is None:
+            gave_up = True
+            break                       # every type it would ask about is at its bound: it gives up
         if oracle is not None:
             oracle.expected = dict(said.marker)
         asked: list[str] = []
@@ -248,12 +258,23 @@ def run_loop(user: SimulatedUser, env: Environment, updater: str, settings: Stud
     return {
         "satisfied": satisfied,
         "prompts": len(trials) - 1,
+        "gave_up": gave_up,
         "interpreter_errors": errors,
         "reversals": reversals,
         "questions": questions,
         "barrier_violations": sum(t["violations"] for t in trials),
+        "softened_steps": sum(t["softened"] for t in trials),
         "trials": trials,
     }
+
+
+def _at_bound(known: Mapping[str, int], trial: dict, gamma: Mapping[str, float]) -> dict[str, int]:
+    """The types the chat has said are at their bound the way the user asked (outcome
+    "at bound"), kept while their gamma stays at that bound."""
+    from .theta import GAMMA_MAX, GAMMA_MIN
+
+    known = {**known, **{t: trial["read"][t] for t, label in trial["outcome"].items() if label == "at bound"}}
+    return {t: s for t, s in known.items() if gamma[t] == (GAMMA_MIN if s < 0 else GAMMA_MAX)}
 
 
 def _truthful(session, said, asked: list):
@@ -281,10 +302,16 @@ def _trial_record(trial, user: SimulatedUser, said, read, asked: str | None = No
         "gamma": {t: float(g) for t, g in trial.gamma.items()},
         "clearance": {t: round(c, 6) for t, c in clearance.items()},
         "reached_goal": bool(e.reached_goal),
-        "violations": e.barrier_violations,
+        "violations": inside_margin(e),
+        "softened": e.barrier_violations,
         "outcome": labels(trial.outcome),
         "satisfied": user.satisfied(clearance, bool(e.reached_goal)),
     }
+
+
+def inside_margin(episode) -> int:
+    """Steps at which the robot is inside some obstacle's margin (h < 0)."""
+    return int(np.sum(np.min(episode.clearance, axis=1, initial=np.inf) < INSIDE_MARGIN))
 
 
 _BANK = None
@@ -301,7 +328,8 @@ def _bank():
 
 def summarize(users: Sequence[dict], updaters: Sequence[str], environments: Sequence[str]) -> list[dict]:
     """One row per updater and environment ("all" first): users, satisfied, median prompts
-    (of the satisfied users), barrier violations and interpreter errors."""
+    (of the satisfied users), barrier violations (steps inside a margin), softened steps and
+    interpreter errors."""
     rows = []
     for name in updaters:
         for where in ["all", *environments]:
@@ -319,6 +347,7 @@ def summarize(users: Sequence[dict], updaters: Sequence[str], environments: Sequ
                 "satisfied_at_start": sum(p == 0 for p in done),
                 "prompts": sum(r["prompts"] for r in mine),
                 "barrier_violations": sum(r["barrier_violations"] for r in mine),
+                "softened_steps": sum(r.get("softened_steps", 0) for r in mine),
                 "interpreter_errors": sum(r["interpreter_errors"] for r in mine),
                 "reversals": sum(r["reversals"] for r in mine),
                 "questions": sum(r.get("questions", 0) for r in mine),

@@ -46,7 +46,7 @@ def print_summary(console, summary: Sequence[dict], settings) -> None:
     table = Table(title=f"Study: {summary[0]['users'] if summary else 0} users in {_where(settings)}, "
                         f"read by {_reader(settings)}", title_justify="left")
     for head in ("updater", "environment", "users", "satisfied", "median prompts", "violations",
-                 "interpreter errors"):
+                 "softened", "interpreter errors"):
         table.add_column(head, justify="left" if head in ("updater", "environment") else "right")
     for row in summary:
         if row["environment"] not in ("all", *settings.environments):
@@ -54,7 +54,8 @@ def print_summary(console, summary: Sequence[dict], settings) -> None:
         median = "—" if row["median_prompts"] is None else f"{row['median_prompts']:g}"
         table.add_row(row["update"], row["environment"], str(row["users"]),
                       f"{row['satisfied']} ({100 * row['satisfied_fraction']:.1f} %)", median,
-                      str(row["barrier_violations"]), str(row["interpreter_errors"]))
+                      str(row["barrier_violations"]), str(row.get("softened_steps", 0)),
+                      str(row["interpreter_errors"]))
     # into a file or a pipe the table is printed whole, not cut to 80 columns
     if not console.is_terminal and console.width < 140:
         from rich.console import Console
@@ -91,8 +92,8 @@ def markdown(settings, environments, summary, users, pictures, out: Path) -> str
         f"{b.typo_rate:g}, off-topic {b.off_topic_rate:g}, asking the opposite {b.wrong_rate:g}.", "",
         "## Summary", "",
         "| updater | users | satisfied | median prompts (satisfied users) | satisfied at Trial 1 | barrier "
-        "violations | interpreter errors | reversed readings |",
-        "|---|---|---|---|---|---|---|---|",
+        "violations (inside a margin) | softened steps | interpreter errors | reversed readings |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     starts = {n: sum(u["results"][n]["satisfied"] and u["results"][n]["prompts"] == 0 for u in users)
               for n in settings.updaters}
@@ -100,7 +101,8 @@ def markdown(settings, environments, summary, users, pictures, out: Path) -> str
         median = "—" if row["median_prompts"] is None else f"{row['median_prompts']:g}"
         lines.append(f"| {row['update']} | {row['users']} | {row['satisfied']} "
                      f"({100 * row['satisfied_fraction']:.1f} %) | {median} | {starts[row['update']]} | "
-                     f"{row['barrier_violations']} | {row['interpreter_errors']} of {row['prompts']} | "
+                     f"{row['barrier_violations']} | {row.get('softened_steps', 0)} | "
+                     f"{row['interpreter_errors']} of {row['prompts']} | "
                      f"{row['reversals']} |")
     lines += ["", *_picture(pictures, "curve", out), "", "## By environment", "",
               "| environment | " + " | ".join(f"{n}: satisfied, median" for n in settings.updaters) + " |",

@@ -11,7 +11,8 @@ drawn again.
 After each trial the user looks at the minimum clearance per type.  If every
 banded type is in its band (and the robot reached the goal) it is satisfied;
 otherwise it says one sentence about the type furthest out of its band
-(sometimes one sentence about the two furthest), drawn from the phrase bank in
+(sometimes one sentence about the two furthest; never again about a type the
+chat said is at its bound the way it wants, while it stays there), drawn from the phrase bank in
 ``prompts/users/`` (written apart from the interpreter's examples and never
 used to train it), now and then with a typo, an off-topic sentence, or a
 slip that asks for the opposite of what it wants.  Every draw comes from the
@@ -95,9 +96,13 @@ class SimulatedUser:
         return {t: (-1 if misses[t] < 0 else +1) for t in order}
 
     def says(self, clearance: Mapping[str, float], rng: np.random.Generator, bank: "PhraseBank",
-             reached_goal: bool = True) -> Utterance | None:
-        """The user's sentence after a trial, or None when it is satisfied."""
+             reached_goal: bool = True, at_bound: Mapping[str, int] | None = None) -> Utterance | None:
+        """The user's sentence after a trial, or None when it is satisfied or has nothing left
+        to ask.  ``at_bound`` holds the types the chat said cannot go further the way
+        their marker asked (the outcome "at bound"): the user does not ask that again,
+        it asks about the next type out of its band, or gives up."""
         wish = self.wish(clearance, reached_goal)
+        wish = {t: s for t, s in wish.items() if (at_bound or {}).get(t) != s}
         if not wish:
             return None
         b = self.behaviour

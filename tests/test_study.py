@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -89,6 +90,54 @@ def test_slips_and_off_topic_sentences_carry_their_true_marker(bank):
     assert said.kind == "off topic" and said.marker == {"vase": 0, "toy": 0} and said.text in bank.off_topic
 
 
+def test_a_user_told_a_type_is_at_its_bound_asks_about_another_or_gives_up(bank):
+    user = SimulatedUser(0, "A", {}, {"vase": (1.0, 1.2), "toy": (0.1, 0.2)}, behaviour=EXACT)
+    rng = np.random.default_rng(0)
+    clearance = {"vase": 0.9, "toy": 0.5}                   # toy 0.3 too far (furthest), vase 0.1 too close
+    assert user.says(clearance, rng, bank).marker == {"vase": 0, "toy": +1}
+    said = user.says(clearance, rng, bank, at_bound={"toy": +1})
+    assert said.marker == {"vase": -1, "toy": 0}
+    assert user.says(clearance, rng, bank, at_bound={"toy": -1}).marker["toy"] == +1   # the other way is open
+    assert user.says({"vase": 1.1, "toy": 0.5}, rng, bank, at_bound={"toy": +1}) is None
+
+
+def test_in_the_loop_a_user_stops_asking_for_a_gamma_at_its_bound(parts):
+    """Environment A, the toy wanted at 0.0-0.1 m: from gamma_toy 0.8 "closer" takes it to its
+    bound 1, where the toy is still passed at 0.5 m; told so, the user gives up."""
+    user = SimulatedUser(0, "A", {}, {"vase": None, "toy": (0.0, 0.1)}, behaviour=EXACT)
+    result = run_loop(user, load_environment("A"), "adaptive", StudySettings(budget=8, oracle=True), parts,
+                      Episodes(parts), np.random.default_rng(0), theta={"vase": 0.2, "toy": 0.8})
+    assert [t["gamma"]["toy"] for t in result["trials"]] == [0.8, 1.0]
+    assert result["trials"][-1]["outcome"] == {"toy": "at bound"}
+    assert result["gave_up"] and not result["satisfied"] and result["prompts"] == 1
+
+
+RANDOM_048 = """name: random-048
+start: [-5.605, -4.055, 0, 0]
+goal: [0, 0]
+obstacles:
+  - {type: lamp, position: [-1.562, -0.606], margin: 0.691}
+  - {type: chair, position: [-0.231, -2.074], margin: 0.738}
+  - {type: chair, position: [-4.439, -2.683], margin: 0.618}
+personalization:
+  gamma0: {lamp: 0.4, chair: 0.4}
+"""
+
+
+def test_softened_steps_outside_every_margin_are_no_barrier_violation(parts, tmp_path):
+    """Seed 0's random-048: at gamma_lamp 0.2 the robot threads the 0.54 m gap between the lamp's
+    and a chair's margins; for 8 steps no plan meets every decay condition over the horizon and
+    the barrier is softened, but the robot never enters a margin (h >= 0 all along)."""
+    from chatmpc_cli.study import inside_margin
+
+    (tmp_path / "random-048.yaml").write_text(RANDOM_048)
+    env = load_environment(str(tmp_path / "random-048.yaml"))
+    e = Episodes(parts).run(env, {"lamp": 0.2, "chair": 0.4})
+    assert e.barrier_violations > 0 and inside_margin(e) == 0 and e.clearance.min() > -1e-6
+    inside = replace(e, clearance=e.clearance - 0.2)            # the same run 0.2 m closer: inside
+    assert inside_margin(inside) == int(np.sum(e.clearance.min(axis=1) < 0.2))
+
+
 # ------------------------------------------------------------------ environments
 
 def test_random_environments_are_seeded_and_start_and_goal_are_clear(parts):
@@ -115,7 +164,7 @@ TOY = SimulatedUser(0, "A", {"vase": 0.2, "toy": 0.28}, {"vase": None, "toy": (0
 def test_paper_oscillates_on_the_toy_example_and_adaptive_reaches_the_band(parts, reader):
     """Environment A, gamma_vase = 0.2, the toy wanted at 0.65-0.75 m: the toy is passed at 0.567 m
     with gamma 0.4 and at 0.915 m with 0.2, so the paper's rule goes 0.4 -> 0.2 -> 0.4 ... for ever;
-    adaptive halves the step at the reversal and gets 0.740 m at 0.283."""
+    adaptive bisects the bracket [0.2, 0.4] in log gamma and gets 0.740 m at 0.283."""
     env = load_environment("A")
     settings = StudySettings(budget=8, oracle=reader == "oracle")
     episodes = Episodes(parts)
