@@ -13,9 +13,9 @@ Runs ``chatmpc study`` as separate processes (each on a local Dask cluster):
   big         --big users, adaptive only, with the oracle: does a run of that size complete, and how long
 
 and prints, per run, the satisfied fraction, median prompts, barrier violations and interpreter
-errors, what the users left unsatisfied had last seen, and for up to 25 of the adaptive updater's
-unsatisfied users (oracle) whether any gamma of the type they complain about, or of another type,
-would have satisfied them (one-type sweeps over 33 values).  --docs copies the curve and the
+errors, what the users left unsatisfied had last seen, and for every updater's unsatisfied users
+with the oracle the cause (study_failures.py: slips, budget, at bound, goal, one type, coupling,
+route flip, out of range).  --docs copies the curve and the
 theta paths to docs/ and draws the toy example.  --quick: a few users, the oracle only (a smoke run).
 """
 
@@ -36,6 +36,9 @@ from pathlib import Path
 _ROOT = Path(__file__).resolve().parents[1]
 if str(_ROOT) not in sys.path:
     sys.path.insert(0, str(_ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from study_failures import CAUSES, classify  # noqa: E402
 
 
 def study(out: Path, *args: str, timeout: float = 7200) -> tuple[dict, dict, float]:
@@ -95,52 +98,6 @@ def _revisits(trials) -> int:
     return int(len(seen) >= 4 and seen[-1] in seen[:-1])
 
 
-def sweep_diagnosis(record: dict, updater: str = "adaptive", limit: int = 25) -> collections.Counter:
-    """For unsatisfied users: does one gamma of the complained type (others as left) satisfy
-    them, or one of another type?  33 log-spaced values per type."""
-    import numpy as np
-
-    from chatmpc_cli.environment import load_environment
-    from chatmpc_cli.parts import Parts
-    from chatmpc_cli.study import Episodes, study_environments
-    from chatmpc_cli.users import SimulatedUser
-
-    s = record["settings"]
-    episodes = Episodes(Parts())
-    envs = {e.name: e for e in study_environments([load_environment(n) for n in s["environments"]], s["random"],
-                                                   s["seed"], episodes)}
-    grid = [float(g) for g in np.exp(np.linspace(math.log(0.01), 0.0, 33))]
-    counts = collections.Counter()
-    left = [u for u in record["users"] if not u["results"][updater]["satisfied"]][:limit]
-    for u in left:
-        env = envs[u["environment"]]
-        user = SimulatedUser(u["index"], env.name, u["theta_star"],
-                             {t: tuple(b) if b else None for t, b in u["bands"].items()})
-        last = u["results"][updater]["trials"][-1]
-        wish = user.wish(last["clearance"], last["reached_goal"])
-        if not wish:
-            counts["in band, goal not reached"] += 1
-            continue
-        complained = next(iter(wish))
-
-        def satisfies(t):
-            for g in grid:
-                e = episodes.run(env, {**last["gamma"], t: g})
-                if user.satisfied(e.min_clearance_by_type(), e.reached_goal):
-                    return True
-            return False
-
-        if satisfies(complained):
-            counts["a gamma of the type complained about would do"] += 1
-        elif any(satisfies(t) for t in env.types if t != complained):
-            counts["only another type's gamma would do"] += 1
-        else:
-            counts["no single type's gamma would do"] += 1
-        episodes.memo.clear()
-    counts["users examined"] = len(left)
-    return counts
-
-
 def compare_readers(real: dict, oracle: dict) -> dict[str, tuple[int, int]]:
     """Per updater: users satisfied with the oracle but not the interpreter, and the other way
     (the same seed gives the same users, theta* and bands, in both)."""
@@ -167,12 +124,13 @@ def print_run(name: str, record: dict, run: dict, wall: float) -> None:
           f"{run['episodes']} episodes in {run['seconds']:.0f} s on {run['workers']} workers "
           f"(process {wall:.0f} s)")
     print("| updater | satisfied | median prompts | satisfied at Trial 1 | barrier violations | "
-          "interpreter errors | reversed | asked |")
-    print("|---|---|---|---|---|---|---|---|")
+          "softened steps | gave up | interpreter errors | reversed | asked |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for n, r in rows(record).items():
         start = sum(u["results"][n]["satisfied"] and u["results"][n]["prompts"] == 0 for u in record["users"])
         print(f"| {n} | {r['satisfied']}/{r['users']} ({100 * r['satisfied_fraction']:.1f} %) | "
-              f"{r['median_prompts']} | {start} | {r['barrier_violations']} | "
+              f"{r['median_prompts']} | {start} | {r['barrier_violations']} | {r.get('softened_steps', 0)} | "
+              f"{sum(u['results'][n].get('gave_up', False) for u in record['users'])} | "
               f"{r['interpreter_errors']} of {r['prompts']} prompts | {r['reversals']} | {r.get('questions', 0)} |")
     print("\n| updater | " + " | ".join(grouped(record, next(iter(rows(record)))).keys()) + " |")
     print("|---|" + "---|" * len(grouped(record, next(iter(rows(record))))))
@@ -234,7 +192,7 @@ def draw_toy(path: Path) -> None:
     ax.legend(fontsize=8)
     bx.set_xlabel("trial")
     bx.set_ylabel("min clearance toy [m]")
-    bx.set_title("the paper's rule goes back and forth; adaptive halves its step", fontsize=10)
+    bx.set_title("the paper's rule goes back and forth; adaptive bisects", fontsize=10)
     bx.grid(alpha=0.3)
     bx.set_ylim(0.5, 1.1)
     bx.legend(fontsize=8, loc="upper right")
@@ -291,7 +249,7 @@ def main() -> None:
         r = rows(record)["adaptive"]
         print(f"\n## {a.big} users (adaptive, oracle, {a.workers} workers): completed in {run['seconds']:.0f} s "
               f"(process {wall:.0f} s), {run['episodes']} episodes, satisfied {100 * r['satisfied_fraction']:.1f} %, "
-              f"median {r['median_prompts']}, violations {r['barrier_violations']}")
+              f"median {r['median_prompts']}, violations {r['barrier_violations']}, softened steps {r.get('softened_steps', 0)}")
         results["big"] = {"summary": record["summary"], "run": run, "wall": wall}
     oracle_record = json.loads((out / "oracle.json").read_text())
     real_record = json.loads((out / "real.json").read_text())
@@ -300,9 +258,12 @@ def main() -> None:
           "; ".join(f"{n}: {a} satisfied only with the oracle, {b} only with the interpreter"
                     for n, (a, b) in paired.items()))
     results["paired"] = paired
-    diagnosis = sweep_diagnosis(oracle_record, limit=3 if a.quick else 25)
-    print("\nadaptive, oracle, unsatisfied users: " + ", ".join(f"{k} {v}" for k, v in diagnosis.items()))
-    results["diagnosis"] = dict(diagnosis)
+    results["failures"] = {}
+    for n in rows(oracle_record):
+        causes = collections.Counter(c for _, c in classify(oracle_record, n, limit=3 if a.quick else None))
+        print(f"\n{n}, oracle, why the unsatisfied users are unsatisfied (benchmarks/study_failures.py): " +
+              ", ".join(f"{c} {causes.get(c, 0)}" for c in CAUSES))
+        results["failures"][n] = dict(causes)
     print(f"\nbenchmark wall time {time.perf_counter() - started:.0f} s; studies in {out}")
     if a.docs:
         docs = _ROOT / "docs"
