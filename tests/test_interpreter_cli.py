@@ -39,7 +39,8 @@ def test_paper_prompts_as_json_lines_carry_theta():
         "confidence": first["confidence"],
         "alternatives": first["alternatives"],
         "question": None,
-        "updater_state": {"vase": {"last": -1, "exponent": 1.0, "run": 1}},     # the adaptive updater's
+        # the adaptive updater's: "further" asked at 0.4, so the wish lies below 0.4
+        "updater_state": {"vase": {"last": -1, "exponent": 1.0, "run": 1, "high": 0.4}},
     }
     assert 0.6 <= first["confidence"] <= 1
     assert all(set(a) == {"marker", "confidence"} and a["marker"] != first["marker"] for a in first["alternatives"])

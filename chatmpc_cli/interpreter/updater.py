@@ -116,7 +116,8 @@ class AdaptiveStep:
         return proposed, AdaptiveStep(s, exponent, run, low, high)
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        """The state as JSON; an unknown side of the bracket is left out."""
+        return {k: v for k, v in asdict(self).items() if v is not None}
 
     @classmethod
     def from_dict(cls, data: Any, where: str = "state") -> "AdaptiveStep":
