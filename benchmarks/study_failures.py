@@ -1,6 +1,7 @@
 """Why the users a study left unsatisfied are unsatisfied: one cause per user, counted.
 
-    python benchmarks/study_failures.py RECORD.json [--update adaptive] [--limit N] [--users-out PATH]
+    python benchmarks/study_failures.py RECORD.json [--update adaptive] [--first N] [--limit N]
+                                        [--users-out PATH]
 
 RECORD is a ``chatmpc study --json`` record made with ``--oracle`` (the updater alone).
 Each unsatisfied user of the updater is re-run in this process (the same user, the
@@ -19,7 +20,8 @@ same sentence stream) and given the first cause that fits, in this order:
   out of range     that type's band is beyond what its gamma in [gamma_min, 1] can give
                    (the last three: only a coordinated move of several gammas, as theta* has, does)
 
-Prints the table; nothing is written unless --users-out is given (one line per user and cause).
+--first N looks only at users 0 .. N-1 (user i is the same user in every study of the same
+seed and environments, so a larger study's first N compare with a smaller one).  Prints the table; nothing is written unless --users-out is given (one line per user and cause).
 """
 
 from __future__ import annotations
@@ -39,7 +41,8 @@ if str(_ROOT) not in sys.path:
 CAUSES = ("slips", "budget", "at bound", "goal", "one type", "coupling", "route flip", "out of range")
 
 
-def classify(record: dict, updater: str, limit: int | None = None) -> list[tuple[int, str]]:
+def classify(record: dict, updater: str, limit: int | None = None,
+             first: int | None = None) -> list[tuple[int, str]]:
     import numpy as np
 
     from chatmpc_cli.environment import load_environment
@@ -58,7 +61,8 @@ def classify(record: dict, updater: str, limit: int | None = None) -> list[tuple
                                                    s["seed"], Episodes(parts))}
     grid = [float(g) for g in np.exp(np.linspace(math.log(GAMMA_MIN), math.log(GAMMA_MAX), 25))]
     out = []
-    left = [u for u in record["users"] if not u["results"][updater]["satisfied"]][:limit]
+    left = [u for u in record["users"] if not u["results"][updater]["satisfied"]
+            and (first is None or u["index"] < first)][:limit]
     for u in left:
         env = envs[u["environment"]]
         episodes = Episodes(parts)
@@ -113,14 +117,15 @@ def main() -> None:
     p.add_argument("record", type=Path)
     p.add_argument("--update", default="adaptive")
     p.add_argument("--limit", type=int, default=None)
+    p.add_argument("--first", type=int, default=None)
     p.add_argument("--users-out", type=Path, default=None)
     a = p.parse_args()
     record = json.loads(a.record.read_text())
     if not record["settings"]["oracle"]:
         sys.exit(f"{a.record}: not an --oracle study; the causes are the updater's alone only with the oracle")
-    causes = classify(record, a.update, a.limit)
+    causes = classify(record, a.update, a.limit, a.first)
     counts = collections.Counter(c for _, c in causes)
-    n = len(record["users"])
+    n = sum(a.first is None or u["index"] < a.first for u in record["users"])
     print(f"{a.update}: {len(causes)} of {n} users unsatisfied ({a.record})")
     print("| cause | users |")
     print("|---|---|")
