@@ -51,6 +51,7 @@ def test_a_guessed_spelling_never_puts_in_a_negation():
 
     words = {"never": 50, "nearer": 5, "keep": 40, "away": 40}
     assert correct_spelling("go nerer the object", words, set()) == "go nearer the object"
+    assert correct_spelling("nver go near", dict(words, over=80), set()) == "never go near"   # a letter dropped
     assert correct_spelling("nevr go near", words, set()) == "never go near"      # the only word so near
     assert correct_spelling("kep awya", words, set()) == "keep away"
 
@@ -82,7 +83,14 @@ def test_a_guessed_spelling_never_puts_in_a_negation():
     # what the type is like, what the robot is told, what it is promised
     ("The object is shatterproof", +1),
     ("You shouldn't wake the object", -1),
-    ("You won't knock the object over, so get closer", +1),
+    ("Make sure you won't hit the object", -1),
+    ("It's fine to pass inches from the object", 0),         # a licence, not a near miss; the heads read it
+    ("You missed the object by inches", -1),
+    ("Cut the corner but avoid the object", -1),
+    ("Go easy on the detours around the object", +1),        # less detour
+    ("Tighten the safety rules near the object", 0),
+    ("Slow down near the object", 0),                        # near: a place, not a way to go
+    ("Don't go near the object", -1),
     ("The object isn't something you can bump into", -1),
     ("Stay far from the object", -1),
     ("Give the object a wide berth", -1),

@@ -88,6 +88,7 @@ def test_relations_of_a_noun_to_the_types(wn, types, noun, expected):
     (("patient", "IV pole"), "person"),    # too general to name one type
     (("patient", "IV pole"), "nurse"),
     (("cat", "sofa"), "piano"),
+    (("cat", "sofa"), "guy"),              # a by-name WordNet lists under cat's second meaning
 ])
 def test_no_strong_relation_to_things_that_are_not_the_type(wn, types, noun):
     assert not [r for r in Lexical(wn, types).relations(noun).values() if r.strong]

@@ -15,7 +15,7 @@ AWAY = {
 CLOSER = {
     "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
     "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
-    "closest", "narrower", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged",
+    "closest", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged",
 }
 CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",

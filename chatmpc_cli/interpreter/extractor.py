@@ -19,7 +19,7 @@ from .nouns import NounMatcher, noun_candidates, scene_words
 from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
-from .text import check_prompt, correct_spelling, strip_negation
+from .text import APOSTROPHES, check_prompt, correct_spelling, strip_negation
 from .updater import Updater, UpdateState, get_updater
 
 _WISH = [CLASSES.index("away"), CLASSES.index("closer")]
@@ -132,7 +132,7 @@ class Interpreter:
     def extract(self, prompt: str) -> Intent:
         """f_int: the update marker of a prompt, with a note saying why, its confidence,
         the other readings, and the question to ask when it is unsure."""
-        text = check_prompt(prompt)
+        text = check_prompt(prompt).translate(APOSTROPHES)
         self.load()
         mentions = self._mentions(text)
         units, mentions = split_units(text, self.types, mentions)

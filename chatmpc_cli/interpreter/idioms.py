@@ -20,33 +20,35 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+)?(?:fine|finer|close|closer)\b", "closer"),
     (r"\b(?:shave|shaving|shaved|trim|trimming|trimmed)\s+(?:a\s+(?:bit|little|touch|few\s+\w+)\s+|some\s+)?"
      r"(?:off|the\s+corner|the\s+turn|the\s+detour|the\s+curve)\b", "closer"),
-    (r"\bcut(?:ting)?\s+(?:the\s+)?corners?\b", "closer"),
-    (r"\btighten(?:ing|ed)?(?:\s+up)?\b", "tighter"),
+    (r"\btighten(?:ing|ed)?(?:\s+up)?(?=\s+(?:(?:the|your|that|this)\s+(?:turn|line|curve|corner|gap|path|route|arc"
+     r"|loop|swing)|a\s+(?:little|bit|touch)|by|past)\b)", "tighter"),
     (r"\bup\s+close\b", "close"),
     (r"\brub\s+(?:shoulders|elbows)\b", "brush"),
     # distance and care
-    (r"\bat\s+(?:an\s+|arm's\s+|arms\s+)?arm'?s?\s+length\b", "distance"),
     (r"\barm'?s?\s+length\b", "distance"),
-    (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:on|around|round|near|by|with|past)\b)", "be gentle"),
+    (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:around|round|near|by|past)\b)", "be gentle"),
+    (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy\s+(?:on|with)\b", "use less"),    # "go easy on the detours"
     (r"\bgive\s+" + _ANY + r"\s+(?:a\s+)?(?:wide|wider|big|bigger|broad)\s+birth\b", "berth"),   # a common slip
-    (r"\bby\s+(?:a\s+few\s+|mere\s+|only\s+|just\s+)?(?:centimetres|centimeters|cm|inches|millimetres|millimeters"
-     r"|mm|a\s+hair'?s?(?:\s+breadth)?|a\s+whisker|an\s+inch|a\s+fraction|a\s+hair's\s+width)\b", "near miss"),
-    (r"\b(?:inches|centimetres|centimeters|millimetres|millimeters|a\s+hair|a\s+whisker|a\s+foot)\s+(?:away\s+)?"
-     r"(?:from|off)\b", "near miss"),
-    (r"\bright\s+on\s+top\s+of\b", "too close to"),
+    # a near miss told of the last run ("you missed it by inches", "it was inches from your wheel")
+    (r"\b(?:missed|cleared|passed|avoided|dodged)\b(?:\s+[a-z']+){0,4}?\s+by\s+"
+     r"(?:a\s+few\s+|mere\s+|only\s+|just\s+)?"
+     r"(?:centimetres|centimeters|cm|inches|millimetres|millimeters|mm|a\s+hair'?s?(?:\s+breadth)?|a\s+whisker"
+     r"|an\s+inch|a\s+fraction|a\s+hair's\s+width)\b", "near miss"),
+    (r"\b(?:was|were|came|got|went|passed|drove)\s+(?:only\s+|just\s+|mere\s+)?(?:inches|centimetres|centimeters"
+     r"|millimetres|millimeters|a\s+hair|a\s+whisker)\s+(?:away\s+)?(?:from|off)\b", "near miss"),
+    (r"\b(you|robot)\s+(were|was|got|came|went|drove|passed)\s+right\s+on\s+top\s+of\b", r"\1 \2 too close to"),
     (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
     # contact told of the last run
-    (r"\b(you|robot|it)\s+((?:almost|nearly|practically|just\s+about|all\s+but)\s+)?(?:ran|drove|bumped|crashed"
+    (r"\b(you|robot)\s+((?:almost|nearly|practically|just\s+about|all\s+but)\s+)?(?:ran|drove|bumped|crashed"
      r"|banged|smashed|plowed|ploughed)\s+(?:right\s+)?(?:into|over)\b(?!\s+to\b)", r"\1 \2hit"),
     (r"\bjust\s+about\s+(?=\w+ed\b|hit\b)", "almost "),
     # what is to become of it: it does not matter
     (r"\b(?:throwing|throw|thrown|threw|chucking|chuck|chucked)(?:\s+" + _ANY + r")?\s+(?:out|away)\b", "junk"),
     (r"\b(?:getting|get|got)\s+rid\s+of\b", "junk"),
-    (r"\b(?:being\s+)?scrapped\b", "junk"),
+    (r"\b(?:being|been|getting|get|to\s+be)\s+scrapped\b", "junk"),
     # politeness, not excess
-    (r"\b(?:would|is)\s+it\s+be\s+too\s+much\s+to\s+ask\b", "please"),
+    (r"\b(?:would\s+it\s+be|is\s+it|it\s+is|it's)\s+too\s+much\s+to\s+ask\b", "please"),
     (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),
-    (r"\bit\s+is\s+too\s+much\s+to\s+ask\b", "please"),
 )
 _COMPILED = tuple((re.compile(p), word) for p, word in _IDIOMS)
 

@@ -14,12 +14,14 @@ _GENERIC = [
     ("all", "the", "obstacles"), ("all", "the", "objects"), ("all", "of", "them"), ("both", "of", "them"),
     ("the", "obstacles"), ("obstacles",), ("any", "obstacle"), ("each", "obstacle"),
     ("any", "of", "them"), ("each", "of", "them"), ("every", "one", "of", "them"), ("them", "all"),
+    ("the", "whole", "lot"), ("the", "two", "of", "them"), ("the", "pair", "of", "them"),
     ("all", "three"), ("all", "four"), ("all", "five"), ("all", "six"), ("the", "three", "of", "them"),
-    ("the", "four", "of", "them"), ("all", "the", "things"), ("all", "these"), ("the", "whole", "lot"),
-    ("the", "two", "of", "them"), ("the", "pair", "of", "them"),
+    ("the", "four", "of", "them"), ("the", "five", "of", "them"),
 ]
-# Words for "the two just named": the types the prompt names, or every type when it names fewer than two.
+# Words for "the two just named": the types the prompt names, or both types of a room of two.
 _BOTH = {("both", "of", "them"), ("the", "two", "of", "them"), ("the", "pair", "of", "them")}
+# "all three": every type, when the room has that many.
+_COUNTED = {"three": 3, "four": 4, "five": 5, "six": 6}
 # Short function words never taken for a type on their own.
 _NEVER_PARTIAL = {"can", "the", "a", "an", "of", "in", "on", "at", "to", "and", "or", "is", "it", "big",
                   "small", "old", "new", "red", "top", "box"}
@@ -173,11 +175,21 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
         for i in range(len(tokens) - n + 1):
             if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
                 taken.update(range(i, i + n))
-                named = list(dict.fromkeys(m.type for m in mentions if m.kind != "all"))
-                for t in (named if phrase in _BOTH and len(named) >= 2 else types):
+                for t in _generic_types(phrase, mentions, types):
                     mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
     mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
     return mentions
+
+
+def _generic_types(phrase: tuple[str, ...], mentions: Sequence[Mention], types: Sequence[str]) -> list[str]:
+    """The types a word for several obstacles stands for (none when it cannot be these)."""
+    named = list(dict.fromkeys(m.type for m in mentions if m.kind != "all"))
+    if phrase in _BOTH:
+        return named if len(named) >= 2 else list(types) if len(types) == 2 else []
+    count = next((_COUNTED[w] for w in phrase if w in _COUNTED), None)
+    if count is not None and count != len(types):
+        return []
+    return list(types)
 
 
 def _compound_part(token: str, word: str) -> bool:

@@ -67,7 +67,7 @@ _PLACES = {"building", "room", "location", "facility", "establishment", "place o
 _CLAUSE_STARTS = {".", "!", "?", ";", ",", ":", "and", "but", "while", "so", "because"}
 _SUBJECT_VERBS = {"is", "are", "was", "were", "has", "have", "had", "does", "doesn't", "isn't", "aren't", "wasn't",
                   "won't", "will", "can", "can't", "may", "might", "must", "needs", "seems", "looks", "gets",
-                  "likes", "hates", "minds", "doesn't", "won't", "would", "should", "could"}
+                  "likes", "hates", "minds", "would", "should", "could"}
 _STRONG = ("synonym", "narrower", "broader", "head")
 _SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}",
          "head": "a {apex}, as the {} is"}
@@ -150,7 +150,11 @@ class Lexical:
         if type_name not in self._type_ancestors:
             meanings, extra = self._meanings(type_name, first_only=False)
             above: dict[int, int] = {}
-            for m in meanings[:TYPE_MEANINGS]:
+            # the second meaning counts when the type is its headword (a room's radiator), not when
+            # the type is a by-name of something else (a cat is no 'guy')
+            meanings = meanings[:1] + [m for m in meanings[1:TYPE_MEANINGS]
+                                       if self.wordnet.synset(m).words[0].lower() == type_name.lower()]
+            for m in meanings:
                 for o, k in self.wordnet.ancestors(m, STEPS).items():
                     above[o] = min(above.get(o, 99), k + extra)
             self._type_ancestors[type_name] = above or None

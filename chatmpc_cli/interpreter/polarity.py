@@ -39,6 +39,18 @@ from .cues import (  # the words this layer reads
 )
 from .idioms import plain
 
+_TOWARDS = {"go", "get", "come", "move", "drive", "pass", "stay", "keep", "be", "going", "getting", "coming", "moving",
+            "driving", "passing", "staying", "keeping", "went", "got", "came", "drove", "passed", "stayed", "kept",
+            "so", "too", "very", "that", "this", "more", "any", "anywhere", "nowhere", "not", "right", "pretty",
+            "quite", "as", "even", "fairly", "real", "really", "bit", "little", "lot", "much", "far", "way", "venture",
+            "wander", "stray", "roll", "steer", "edge", "inch", "creep", "nudge", "run", "ride", "swing"}
+
+
+def _towards(word: str) -> bool:
+    """A word of going somewhere, or of degree, before "near" ("wandering near", "so near")."""
+    return any(form in _TOWARDS for form in (word, word[:-3], word[:-2], word[:-1]))
+
+
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
 
 
@@ -81,8 +93,8 @@ def _base(words: list[str], k: int) -> int:
         return 0
     if w in CONTACT and prev in ("the", "a", "slightest", "any", "one", "light"):
         return 0
-    if w in LOCATIVE and prev in ("is", "are", "it's", "sits", "stands"):
-        return 0
+    if w in LOCATIVE and not _towards(prev):
+        return 0     # "slow down near it", "it is near the door": a place, not a way to go
     if w in FRAIL_VERBS and (words[0] in ("do", "never", "please", "not") or _ordered_not(words, k)):
         return +1    # "don't scratch it", "you mustn't wake him": an order about contact, not what it is like
     if w == "away" and any(v in DISPOSE for v in words[max(0, k - 3):k]):
@@ -103,14 +115,6 @@ def _base(words: list[str], k: int) -> int:
 def _ordered_not(words: list[str], k: int) -> bool:
     """Is words[k] under "must not", "should not", "do not" (an order, not a description)?"""
     return any(words[j] in ("must", "should", "do", "shall") and words[j + 1] == "not" for j in range(max(0, k - 4), k))
-
-
-def _assures(seg: list[str], k: int, negation: int) -> bool:
-    """"you aren't going to knock it over", "you won't hit it": no contact is promised, so
-    closer is fine (an order, "don't hit it", is not this, nor "it isn't something you can hit")."""
-    before = seg[:k]
-    return ("you" in seg[:negation] and
-            any(w in ("going", "will", "wo", "would", "could", "can", "ca", "gonna") for w in before))
 
 
 def _segments(words: list[str]) -> list[tuple[list[str], str]]:
@@ -193,8 +197,6 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         elif (sign := _base(seg, k)) != 0:
             if w in CONTACT and k > 0 and seg[k - 1] in NEAR_MISS:
                 sign, negated = -1, False
-            elif w in CONTACT and negation is not None and _assures(seg, k, negation):
-                sign, negation = +1, None
             else:
                 negated = negation is not None or last_flipped == k - 1
                 if negated and not enough:

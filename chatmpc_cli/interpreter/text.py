@@ -16,6 +16,9 @@ class PromptError(ValueError):
 
 
 _CONTROL_OK = {"\t"}
+# what people type for an apostrophe ("don‘t", "don´t", "don`t"), read as the one the rules know (U+2019)
+APOSTROPHES = str.maketrans({"\u2018": "\u2019", "\u00b4": "\u2019", "`": "\u2019", "\u02bc": "\u2019",
+                             "\u2032": "\u2019"})
 
 
 def check_prompt(prompt: object) -> str:
@@ -85,9 +88,10 @@ def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection
     A word that is neither ``known`` (real English words) nor in ``dictionary``
     (the words of the example sentences, with their counts) becomes the most
     frequent dictionary word within one edit (two for words of seven letters or
-    more); words with no such neighbour stay as they are. The nearest word wins, and
-    of words as near, one that is no negation ("nerer" is "nearer", not "never": a
-    negation put in by a guess turns the reading around), then the most frequent.
+    more); words with no such neighbour stay as they are. The nearest word wins; of words
+    as near, one the typo only dropped letters from (the commonest slip: "nerer" is
+    "nearer", not "never"; "nver" is "never", not "over"), then one that is no negation
+    (a negation put in by a guess turns the reading around), then the most frequent.
     """
     from .mentions import _edit_distance
 
@@ -100,11 +104,17 @@ def correct_spelling(text: str, dictionary: Mapping[str, int], known: Collection
         best = []
         for w, n in dictionary.items():
             if abs(len(w) - len(low)) <= budget and (d := _edit_distance(low, w, budget)) <= budget:
-                best.append((-d, w not in _NEGATIONS, n, w))
+                best.append((-d, _dropped_letters(low, w), w not in _NEGATIONS, n, w))
         return max(best)[-1] if best else word
 
     text = re.sub(r"\b[A-Za-z]+\b", lambda m: _BARE_CONTRACTIONS.get(m.group().lower(), m.group()), text)
     return re.sub(r"[A-Za-z]+", fix, text)
+
+
+def _dropped_letters(typo: str, word: str) -> bool:
+    """Is the typo the word with some letters left out?"""
+    letters = iter(word)
+    return len(word) > len(typo) and all(c in letters for c in typo)
 
 
 _NEGATIONS = {"never", "not", "no", "nor", "none", "nothing", "nowhere", "neither", "don't", "dont"}
