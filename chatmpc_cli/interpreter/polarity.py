@@ -151,14 +151,8 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         return []
     if opening and seg[0] in ("is", "was", "are", "were", "does", "did", "has"):
         return []        # a yes/no question about the type (not "... and are still fragile")
-    flip_all = any(w in LESS for w in seg)
-    modal = any(w in MODALS for w in seg)
-    past = not modal and not request and any(w in PAST for w in seg)
-    excess = any(w in EXCESS_CLAUSE for w in seg) or any(
-        seg[k] in EXCESS_NEXT and (_base(seg, k + 1) or seg[k + 1] in MODIFIED) for k in range(len(seg) - 1)
-    ) or any(seg[k] == "than" and seg[k + 1] in THAN_NEEDED for k in range(len(seg) - 1))
-    enough = "enough" in seg
-    scant = any(seg[k] in SCANT_BEFORE and seg[k + 1] in SCANT for k in range(len(seg) - 1))
+    mood = _Mood.of(seg, request)
+    past, excess, enough, scant = mood.past, mood.excess, mood.enough, mood.scant
     votes: list[tuple[int, str]] = []
     negation: int | None = None     # index of the pending negator
     last_flipped = -2
@@ -205,24 +199,52 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
                     sign = -sign     # a complaint: there was too much of it
             votes.append((sign, w))
         k += 1
-    if flip_all:
-        votes = [(-s, v) for s, v in votes]
+    return _kept([(-s, v) for s, v in votes] if mood.less else votes)
+
+
+def _kept(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
+    """A worry outvotes the rest ("nervous near it"); a place word ("near") counts only alone."""
     if any(w in WORRY for _, w in votes):
-        votes = [(s, w) for s, w in votes if w in WORRY]
-    elif len(votes) > 1:
-        votes = [(s, w) for s, w in votes if w not in LOCATIVE] or votes
+        return [(s, w) for s, w in votes if w in WORRY]
+    if len(votes) > 1:
+        return [(s, w) for s, w in votes if w not in LOCATIVE] or votes
     return votes
+
+
+@dataclass(frozen=True)
+class _Mood:
+    """What a whole segment says about its direction words: "less" turns them all around,
+    a past-tense account or excess makes them a complaint, "enough" keeps a negation from
+    turning them, "too little room" asks for more whatever else is said."""
+
+    less: bool
+    past: bool
+    excess: bool
+    enough: bool
+    scant: bool
+
+    @classmethod
+    def of(cls, seg: list[str], request: bool) -> "_Mood":
+        pairs = list(zip(seg, seg[1:]))
+        modal = any(w in MODALS for w in seg)
+        excess = any(w in EXCESS_CLAUSE for w in seg) or any(
+            a in EXCESS_NEXT and (_base(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
+        ) or any(a == "than" and b in THAN_NEEDED for a, b in pairs)
+        return cls(less=any(w in LESS for w in seg),
+                   past=not modal and not request and any(w in PAST for w in seg),
+                   excess=excess, enough="enough" in seg,
+                   scant=any(a in SCANT_BEFORE and b in SCANT for a, b in pairs))
 
 
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
-    low = " ".join(_words(text))
+    words = _words(text)
+    low = " ".join(words)
     if any(re.search(rf"\b{phrase}\b", low) for phrase in CONTENT):
         return Polarity(0, ("=content",), content=True)
     if re.search(r"\b(near miss|close call|close shave)\b", low):
         return Polarity(-1, ("-near miss",))
     votes = []
-    words = _words(text)
     polite = False
     for seg, lead in _segments(words):
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
