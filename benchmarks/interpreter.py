@@ -44,7 +44,8 @@ from chatmpc_cli.environment import load_environment  # noqa: E402
 
 INTENTS = ROOT / "tests" / "data" / "intents"
 TEST2 = INTENTS / "heldout" / "test2.tsv"
-TEST3 = INTENTS / "heldout3" / "test3.tsv"    # the held-out set: five rooms no other set has
+TEST3 = INTENTS / "heldout3" / "test3.tsv"
+TEST4 = INTENTS / "heldout4" / "test4.tsv"    # the held-out set: four rooms no other set has
 PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
                  "You don't have to be so careful about the toy.": "vase=0,toy=+1"}
 
@@ -98,7 +99,8 @@ def all_sets():
         "dev2": ("dev2 (tuning)", lambda: read_intents(INTENTS / "dev2.tsv")),
         "test": ("test (seen)", lambda: read_intents(INTENTS / "test.tsv")),
         "test2": ("test2 (seen)", lambda: read_intents(TEST2)),
-        "test3": ("test3 (held out)", lambda: read_intents(TEST3)),
+        "test3": ("test3 (seen)", lambda: read_intents(TEST3)),
+        "test4": ("test4 (held out)", lambda: read_intents(TEST4)),
         "table1": ("paper Table I", lambda: table),
         "paper": ("paper.txt in A and B", lambda: replay),
         "labelled": ("labelled (tests)", lambda: read_older(ROOT / "tests" / "data" / "interpreter_prompts.tsv")),
@@ -155,8 +157,8 @@ def measure(predict, rows):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, help="also write the results (with every miss) here")
-    parser.add_argument("--sets", default="dev,dev2,test,test2,test3,table1,paper,labelled,heldout1,heldout2",
-                        help="comma-separated: dev, dev2, test, test2, test3, table1, paper, labelled, heldout1, "
+    parser.add_argument("--sets", default="dev,dev2,test,test2,test3,test4,table1,paper,labelled,heldout1,heldout2",
+                        help="comma-separated: dev, dev2, test, test2, test3, test4, table1, paper, labelled, heldout1, "
                              "heldout2")
     parser.add_argument("--no-baseline", action="store_true", help="skip the interpreter of 9e585dd")
     args = parser.parse_args(argv)
@@ -211,7 +213,7 @@ def main(argv=None) -> int:
         label, read = sets[key]
         rows = read()
         results["sets"][key] = {"label": label, **{name: measure(f, rows) for name, f in extractors.items()}}
-        if key in ("dev", "dev2", "test", "test2", "test3"):
+        if key in ("dev", "dev2", "test", "test2", "test3", "test4"):
             results["sets"][key]["noun_false_matches"] = false_matches(ours, interpreters, rows)
     print_tables(results, list(extractors))
     if args.json:

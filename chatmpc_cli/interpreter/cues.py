@@ -29,7 +29,8 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "happen", "reach", "grab", "dirty", "filthy", "greasy", "oily", "hot", "burn", "fortune", "heirloom",
           "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
           "disturb", "wake", "upset", "startle", "spook", "elderly", "frail", "infirm", "pregnant", "blind", "cane",
-          "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim"}
+          "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim", "rare", "syringe",
+          "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",

@@ -22,6 +22,7 @@ _GENERIC = [
 _BOTH = {("both", "of", "them"), ("the", "two", "of", "them"), ("the", "pair", "of", "them")}
 # "all three": every type, when the room has that many.
 _COUNTED = {"three": 3, "four": 4, "five": 5, "six": 6}
+_MATERIAL_OF = {"made", "built", "carved", "cast", "moulded", "molded"}
 # Short function words never taken for a type on their own.
 _NEVER_PARTIAL = {"can", "the", "a", "an", "of", "in", "on", "at", "to", "and", "or", "is", "it", "big",
                   "small", "old", "new", "red", "top", "box"}
@@ -127,6 +128,8 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
         kind = "name" if name == t else "alias"
         n = len(words)
         for i in range(len(tokens)):
+            if i > 1 and lows[i - 1] == "of" and lows[i - 2] in _MATERIAL_OF:
+                continue     # "he isn't made of glass": what something is made of, not the obstacle
             # the full name, word by word
             if i + n <= len(tokens):
                 window = lows[i:i + n]

@@ -171,6 +171,8 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         elif scant and w in ROOM:
             votes.append((-1, w))
             negation = None
+        elif w in NEGATORS and negation is not None and w in ("without", "stop", "quit", "stopping"):
+            negation = None      # "never pass it without room", "don't stop giving it room": the two cancel
         elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None and not excess else +1, w))
@@ -236,6 +238,19 @@ class _Mood:
                    scant=any(a in SCANT_BEFORE and b in SCANT for a, b in pairs))
 
 
+_LIKING = {"would", "i'd", "you'd", "we'd", "they'd", "i", "you", "we", "they", "do", "not", "really", "if", "to",
+           "feel", "looks", "look", "seems", "seem", "things", "something"}
+
+
+def _before_comparison(words: list[str]) -> list[str]:
+    """The words before a comparison ("stop avoiding it like it's going to bite", "as if it
+    were glass"): what follows mocks the caution, it asks nothing itself."""
+    for k, w in enumerate(words):
+        if k and (w == "like" and words[k - 1] not in _LIKING or w in ("if", "though") and words[k - 1] == "as"):
+            return words[:k - (w != "like")]
+    return words
+
+
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
     words = _words(text)
@@ -246,7 +261,7 @@ def polarity(text: str) -> Polarity:
         return Polarity(-1, ("-near miss",))
     votes = []
     polite = False
-    for seg, lead in _segments(words):
+    for seg, lead in _segments(_before_comparison(words)):
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
