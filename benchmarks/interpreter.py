@@ -21,7 +21,7 @@ and nouns mapped to a type by the embedding in prompts that ask for nothing
 (false matches).
 
 Run:  python benchmarks/interpreter.py [--json PATH] [--sets dev,test,...]
-The test set is held out: it is measured here to report, never to tune.
+A test set is held out until its first measurement here; from then on it is "seen".
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ from chatmpc_cli.environment import load_environment  # noqa: E402
 INTENTS = ROOT / "tests" / "data" / "intents"
 TEST2 = INTENTS / "heldout" / "test2.tsv"
 TEST3 = INTENTS / "heldout3" / "test3.tsv"
-TEST4 = INTENTS / "heldout4" / "test4.tsv"    # the held-out set: four rooms no other set has
+TEST4 = INTENTS / "heldout4" / "test4.tsv"    # four rooms no other set has; a new held-out set goes next to it
 PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
                  "You don't have to be so careful about the toy.": "vase=0,toy=+1"}
 
@@ -100,7 +100,7 @@ def all_sets():
         "test": ("test (seen)", lambda: read_intents(INTENTS / "test.tsv")),
         "test2": ("test2 (seen)", lambda: read_intents(TEST2)),
         "test3": ("test3 (seen)", lambda: read_intents(TEST3)),
-        "test4": ("test4 (held out)", lambda: read_intents(TEST4)),
+        "test4": ("test4 (seen)", lambda: read_intents(TEST4)),
         "table1": ("paper Table I", lambda: table),
         "paper": ("paper.txt in A and B", lambda: replay),
         "labelled": ("labelled (tests)", lambda: read_older(ROOT / "tests" / "data" / "interpreter_prompts.tsv")),
