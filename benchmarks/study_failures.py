@@ -47,8 +47,8 @@ def classify(record: dict, updater: str, limit: int | None = None,
 
     from chatmpc_cli.environment import load_environment
     from chatmpc_cli.parts import Parts
-    from chatmpc_cli.study import (TALK_KEY, Episodes, StudySettings, run_loop, seeds, study_environments,
-                                   updater_key)
+    from chatmpc_cli.study import TALK_KEY, Episodes, StudySettings, run_loop, seeds, updater_key
+    from chatmpc_cli.study_envs import study_environments
     from chatmpc_cli.theta import GAMMA_MAX, GAMMA_MIN
     from chatmpc_cli.users import Behaviour, SimulatedUser
 

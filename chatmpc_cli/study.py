@@ -1,7 +1,7 @@
 """Studies of the personalization loop: simulated users through the loop, per updater.
 
 A study has settings (:class:`StudySettings`): environments (named files and
-seeded random ones, :func:`random_environment`), a number of users, the
+seeded random ones, ``study_envs.py``), a number of users, the
 updaters to compare, a budget of prompts and a seed.  User ``i`` lives in
 environment ``i mod E`` (users are spread over the environments, a few per
 environment; see docs/study.md for why not every user in every environment).
@@ -20,17 +20,15 @@ Nothing here prints.
 
 from __future__ import annotations
 
-import math
 import zlib
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 import numpy as np
 
-from .environment import ControllerConfig, Environment, Obstacle
+from .environment import Environment
 from .users import Behaviour, SimulatedUser, draw_user, load_phrase_bank
 
-TYPE_POOL = ("vase", "toy", "cat", "glass table", "plant", "chair", "lamp", "dog bed", "bike", "aquarium")
 ENV_KEY, USER_KEY, TALK_KEY = 1, 2, 3
 # A clearance below this (metres) is inside the margin, h < 0: a barrier violation.  Softened
 # steps (the barrier's rows relaxed because no plan met every decay condition over the
@@ -66,85 +64,6 @@ def seeds(seed: int, *key: int) -> np.random.Generator:
 def updater_key(name: str) -> int:
     """A stable number for an updater, so that its draws do not depend on which others run."""
     return zlib.crc32(name.encode())
-
-
-# ----------------------------------------------------------------------------- environments
-
-def random_environment(k: int, seed: int, attempts: int = 200) -> Environment:
-    """Random environment ``k`` of a study: 1 to 5 obstacles of 1 to 3 types near the
-    segment from start to goal (0, 0), start 5 to 9 m away; start and goal at least 0.5 m
-    outside every margin, obstacles apart.  Whether the robot gets through is checked
-    by :func:`feasible`."""
-    rng = seeds(seed, ENV_KEY, k)
-    for _ in range(attempts):
-        n_types = int(rng.integers(1, 4))
-        types = [TYPE_POOL[i] for i in rng.permutation(len(TYPE_POOL))[:n_types]]
-        n = int(rng.integers(n_types, 6))
-        angle, dist = rng.uniform(0, 2 * math.pi), rng.uniform(5.0, 9.0)
-        start = np.array([dist * math.cos(angle), dist * math.sin(angle)])
-        normal = np.array([-math.sin(angle), math.cos(angle)])
-        obstacles = []
-        for j in range(n):
-            t = types[j] if j < n_types else types[int(rng.integers(n_types))]
-            f, side, margin = rng.uniform(0.2, 0.8), rng.normal(0.0, 0.9), rng.uniform(0.3, 0.8)
-            p = (1 - f) * start + side * normal
-            obstacles.append(Obstacle(t, (round(float(p[0]), 3), round(float(p[1]), 3)), round(float(margin), 3)))
-        if _apart(obstacles, start):
-            name = f"random-{k:03d}"
-            types_in_order = tuple(dict.fromkeys(o.type for o in obstacles))
-            return Environment(
-                name=name, start=(round(float(start[0]), 3), round(float(start[1]), 3), 0.0, 0.0), goal=(0.0, 0.0),
-                obstacles=tuple(obstacles), controller=ControllerConfig(),
-                gamma0={t: 0.4 for t in types_in_order}, update_constant={t: 2.0 for t in types_in_order},
-                source=f"<random environment {k} of seed {seed}>",
-            )
-    raise RuntimeError(f"no random environment {k} found in {attempts} attempts")
-
-
-def _apart(obstacles: Sequence[Obstacle], start: np.ndarray) -> bool:
-    for o in obstacles:
-        for point in (start, np.zeros(2)):
-            if float(o.clearance(point)) < 0.5:
-                return False
-    for a in range(len(obstacles)):
-        for b in range(a):
-            gap = np.linalg.norm(np.subtract(obstacles[a].position, obstacles[b].position))
-            if gap < obstacles[a].margin + obstacles[b].margin + 0.1:
-                return False
-    return True
-
-
-def feasible(env: Environment, episodes: "Episodes") -> bool:
-    """Does the robot reach the goal without softening the barrier at gamma0?"""
-    episode = episodes.run(env, env.gamma0)
-    return bool(episode.reached_goal) and episode.barrier_violations == 0
-
-
-def study_environments(named: Sequence[Environment], count: int, seed: int, episodes: "Episodes",
-                       progress=None) -> list[Environment]:
-    """The named environments, then ``count`` random ones that pass :func:`feasible`
-    (candidates k = 0, 1, 2, ... in order, so the set depends only on seed and count)."""
-    out = list(named)
-    k = 0
-    while len(out) < len(named) + count:
-        env = random_environment(k, seed)
-        if feasible(env, episodes):
-            out.append(replace(env, name=f"random-{len(out) - len(named):03d}"))
-            if progress is not None:
-                progress(len(out) - len(named), count)
-        k += 1
-    return out
-
-
-def environment_yaml(env: Environment) -> str:
-    """An environment file for ``env`` (so a random one can be run with ``chatmpc run --env``)."""
-    lines = [f"name: {env.name}", f"start: [{', '.join(f'{v:g}' for v in env.start)}]",
-             f"goal: [{env.goal[0]:g}, {env.goal[1]:g}]", "obstacles:"]
-    for o in env.obstacles:
-        lines.append(f"  - {{type: {o.type}, position: [{o.position[0]:g}, {o.position[1]:g}], margin: {o.margin:g}}}")
-    gamma0 = ", ".join(f"{t}: {g:g}" for t, g in env.gamma0.items())
-    lines += ["personalization:", f"  gamma0: {{{gamma0}}}", ""]
-    return "\n".join(lines)
 
 
 # ----------------------------------------------------------------------------- one user

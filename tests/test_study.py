@@ -11,8 +11,8 @@ import pytest
 from chatmpc_cli.environment import load_environment
 from chatmpc_cli.parts import Parts
 from chatmpc_cli.session import Session
-from chatmpc_cli.study import (Episodes, StudySettings, random_environment, run_loop, run_user, seeds,
-                               study_environments, summarize)
+from chatmpc_cli.study import Episodes, StudySettings, run_loop, run_user, seeds, summarize
+from chatmpc_cli.study_envs import random_environment, study_environments
 from chatmpc_cli.users import Behaviour, SimulatedUser, draw_user, load_phrase_bank, typo
 from conftest import chatmpc
 

@@ -127,7 +127,8 @@ def _environments(settings, named, out: Path):
 
     from ..files import write_atomic
     from ..parts import Parts
-    from ..study import Episodes, environment_yaml, study_environments
+    from ..study import Episodes
+    from ..study_envs import environment_yaml, study_environments
 
     with Progress(console=err_console, transient=True, disable=not err_console.is_terminal) as progress:
         task = progress.add_task("random environments", total=settings.random)

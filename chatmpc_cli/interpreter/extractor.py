@@ -9,13 +9,14 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..theta import GAMMA_MIN
+from .candidates import noun_candidates, scene_words
 from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
 from .lexicon import wordnet
 from .mentions import Mention, _english_words, find_mentions
-from .nouns import NounMatcher, noun_candidates, scene_words
+from .nouns import NounMatcher
 from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
