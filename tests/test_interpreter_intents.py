@@ -217,6 +217,15 @@ def test_the_users_words_for_one_type_or_for_several(paper, types, prompt, expec
 
 
 @pytest.mark.slow
+def test_a_faint_noun_far_nearer_one_type_is_asked_about_only_when_nothing_else_is_named(paper):
+    room = paper.with_types(("book cart", "reading lamp"), {"reading lamp": ["lamp"]})
+    intent = room.extract("Keep clear of the desk light.")
+    assert intent.marker == {"book cart": 0, "reading lamp": -1} and intent.question, intent.note
+    named = room.extract("Keep clear of the book cart and the desk light.")
+    assert named.marker["reading lamp"] == 0, named.note
+
+
+@pytest.mark.slow
 def test_a_noun_known_by_its_last_word_as_a_kind_the_type_is_asks(paper):
     intent = paper.with_types(("rose bush", "wheelbarrow")).extract("Keep off the prickly shrubs.")
     assert intent.marker == {"rose bush": -1, "wheelbarrow": 0} and intent.question, intent.note
@@ -329,18 +338,17 @@ def read_set(name):
 
 # (set, least exact share, most reversed entries, most asked share): the target on held-out prompts is
 # 97 %, none reversed, at most 5 % asked. Each set guards what python benchmarks/interpreter.py measured
-# on it. Each test set was held out until its first measurement: test3 96.0 %, 3 reversed, 1.8 % asked;
-# test4 (written after test3 was read) 93.3 %, 6 reversed, 2.5 % asked; all have been seen since.
+# on it. Each test set was held out until its first measurement, and the target was not met there:
+# test3 96.0 %, 3 reversed, 1.8 % asked; test4 (written after test3 was read) 93.3 %, 6 reversed, 2.5 %
+# asked. All have been seen since, so meeting the target on them proves nothing; a new held-out set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
-    ("dev2", 0.955, 3, 0.05),         # measured 96.7 %, 2, 2.9 %
-    ("test", 0.965, 2, 0.05),         # measured 97.2 %, 1, 1.6 %
-    ("test2", 0.96, 3, 0.05),         # measured 97.0 %, 2, 1.5 %
+    ("dev2", 0.96, 3, 0.05),          # measured 97.1 %, 2, 3.3 %
+    ("test", 0.965, 2, 0.05),         # measured 97.6 %, 1, 2.0 %
+    ("test2", 0.965, 3, 0.05),        # measured 97.8 %, 2, 2.2 %
     ("test3", 0.965, 2, 0.05),        # measured 97.5 %, 1, 1.2 %
-    pytest.param("test4", 0.97, 0, 0.05, marks=pytest.mark.xfail(
-        reason="the target (97 % exact, 0 reversed) is not met on test4: 96.7 % exact, 0 reversed, 2.1 % asked "
-               "after its first measurement (93.3 %, 6) (python benchmarks/interpreter.py)", strict=False)),
+    ("test4", 0.965, 1, 0.05),        # measured 97.9 %, 0, 3.3 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

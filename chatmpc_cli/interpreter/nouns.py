@@ -41,6 +41,8 @@ from .mentions import Mention
 MAP_SIMILARITY = 0.75
 ASK_SIMILARITY = 0.62
 MARGIN = 0.12             # over the second-nearest type
+FAINT_SIMILARITY = 0.45   # in a prompt that names no type and has one such noun, a noun this near one type and
+FAINT_MARGIN = 0.15       # FAINT_MARGIN nearer it than any other is read as it and asked about ("desk lights", lamp)
 CLEAR_MARGIN = 0.35       # where WordNet cannot judge, this far nearer one type than any other is sure
 FLOOR_SIMILARITY = 0.3    # a WordNet relation is trusted down to this similarity
 BROADER_LIMIT = 100       # a broader word stands for one type only if this few meanings lie below it
@@ -220,7 +222,7 @@ class NounMatcher:
             out.append((self.types[int(order[0])], float(row[order[0]]), second))
         return out
 
-    def match(self, noun: str, sims: np.ndarray) -> tuple[str, float, Relation | None, bool] | None:
+    def match(self, noun: str, sims: np.ndarray, faint: bool = False) -> tuple[str, float, Relation | None, bool] | None:
         """The type a noun stands for: (type, similarity, WordNet's relation, sure), or None."""
         relations = self.lexical.relations(noun) if self.lexical is not None else {}
         strong = [(t, r) for t, r in relations.items()
@@ -233,9 +235,12 @@ class NounMatcher:
         order = np.argsort(-sims)
         k = int(order[0])
         sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0
-        if sim < ASK_SIMILARITY or sim - second < MARGIN:
+        if sim - second < MARGIN or sim < ASK_SIMILARITY and (
+                not faint or sim < FAINT_SIMILARITY or sim - second < FAINT_MARGIN):
             return None
         t, rel = self.types[k], relations.get(self.types[k])
+        if sim < ASK_SIMILARITY:
+            return t, sim, rel, False     # faint, but far nearer one type than any other: asked about
         clear = sim - second >= CLEAR_MARGIN and (self.lexical is None or not self.lexical.judges(noun, t))
         return t, sim, rel, rel is None and (sim >= MAP_SIMILARITY or clear)
 
@@ -254,7 +259,7 @@ class NounMatcher:
         out = []
         lexical = self.lexical
         for (start, end, words), sims in zip(cands, self.similarities([c[2] for c in cands])):
-            found = self.match(words, sims)
+            found = self.match(words, sims, faint=not mentions and len(cands) == 1)
             if found is not None and not (found[2] is not None and found[2].strong) and (
                     lexical is not None and lexical.is_place(words)):
                 found = None      # near a type in the model's space, but a place: "the school", not the student
