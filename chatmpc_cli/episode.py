@@ -13,6 +13,8 @@ from .controller import VIOLATION_TOLERANCE, Controller, check_gamma
 from .environment import ConfigError, Environment
 from .plant import Plant
 
+INSIDE_MARGIN = -1e-6     # a clearance below this (metres) is inside the margin, h < 0
+
 
 @dataclass(frozen=True)
 class Episode:
@@ -45,6 +47,12 @@ class Episode:
     def barrier_violations(self) -> int:
         """Steps at which no safe input existed and the barrier had to be softened."""
         return int(np.sum(self.violation > VIOLATION_TOLERANCE))
+
+    @property
+    def steps_inside_margin(self) -> int:
+        """States at which the robot is inside some obstacle's margin (h < 0): a barrier violation.
+        A softened step (``barrier_violations``) may still keep outside every margin."""
+        return int(np.sum(np.min(self.clearance, axis=1, initial=np.inf) < INSIDE_MARGIN))
 
     @property
     def unconverged_steps(self) -> int:

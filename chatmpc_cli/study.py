@@ -30,10 +30,6 @@ from .environment import Environment
 from .users import Behaviour, SimulatedUser, draw_user, load_phrase_bank
 
 ENV_KEY, USER_KEY, TALK_KEY = 1, 2, 3
-# A clearance below this (metres) is inside the margin, h < 0: a barrier violation.  Softened
-# steps (the barrier's rows relaxed because no plan met every decay condition over the
-# horizon) are counted apart: the robot can soften and still stay outside every margin.
-INSIDE_MARGIN = -1e-6
 
 
 @dataclass(frozen=True)
@@ -221,16 +217,11 @@ def _trial_record(trial, user: SimulatedUser, said, read, asked: str | None = No
         "gamma": {t: float(g) for t, g in trial.gamma.items()},
         "clearance": {t: round(c, 6) for t, c in clearance.items()},
         "reached_goal": bool(e.reached_goal),
-        "violations": inside_margin(e),
-        "softened": e.barrier_violations,
+        "violations": e.steps_inside_margin,      # a barrier violation: inside a margin (h < 0)
+        "softened": e.barrier_violations,         # softened, counted apart: it may stay outside every margin
         "outcome": labels(trial.outcome),
         "satisfied": user.satisfied(clearance, bool(e.reached_goal)),
     }
-
-
-def inside_margin(episode) -> int:
-    """Steps at which the robot is inside some obstacle's margin (h < 0)."""
-    return int(np.sum(np.min(episode.clearance, axis=1, initial=np.inf) < INSIDE_MARGIN))
 
 
 _BANK = None

@@ -128,14 +128,12 @@ def test_softened_steps_outside_every_margin_are_no_barrier_violation(parts, tmp
     """Seed 0's random-048: at gamma_lamp 0.2 the robot threads the 0.54 m gap between the lamp's
     and a chair's margins; for 8 steps no plan meets every decay condition over the horizon and
     the barrier is softened, but the robot never enters a margin (h >= 0 all along)."""
-    from chatmpc_cli.study import inside_margin
-
     (tmp_path / "random-048.yaml").write_text(RANDOM_048)
     env = load_environment(str(tmp_path / "random-048.yaml"))
     e = Episodes(parts).run(env, {"lamp": 0.2, "chair": 0.4})
-    assert e.barrier_violations > 0 and inside_margin(e) == 0 and e.clearance.min() > -1e-6
+    assert e.barrier_violations > 0 and e.steps_inside_margin == 0 and e.clearance.min() > -1e-6
     inside = replace(e, clearance=e.clearance - 0.2)            # the same run 0.2 m closer: inside
-    assert inside_margin(inside) == int(np.sum(e.clearance.min(axis=1) < 0.2))
+    assert inside.steps_inside_margin == int(np.sum(e.clearance.min(axis=1) < 0.2))
 
 
 # ------------------------------------------------------------------ environments
