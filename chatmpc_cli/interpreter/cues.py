@@ -103,3 +103,14 @@ FILLER = {"the", "a", "an", "object", "it", "for", "from", "to", "with", "around
 EMPHASIS = {"especially", "particularly", "most", "above", "of", "all", "even", "mostly", "mainly", "definitely",
              "certainly", "specially", "primarily"}
 SAME_AS_BEFORE = {"so", "too", "also", "likewise", "well", "same", "either"}
+# before "near", a word of going or of degree: "wandering near", "so near" ("slow down near it" is a place)
+TOWARDS = {"go", "get", "come", "move", "drive", "pass", "stay", "keep", "be", "going", "getting", "coming", "moving",
+           "driving", "passing", "staying", "keeping", "went", "got", "came", "drove", "passed", "stayed", "kept",
+           "so", "too", "very", "that", "this", "more", "any", "anywhere", "nowhere", "not", "right", "pretty",
+           "quite", "as", "even", "fairly", "real", "really", "bit", "little", "lot", "much", "far", "way", "venture",
+           "wander", "stray", "roll", "steer", "edge", "inch", "creep", "nudge", "run", "ride", "swing"}
+# before "like", words of liking, not of comparison ("I'd like", "feel like"): "like it's glass" compares
+LIKING = {"would", "i'd", "you'd", "we'd", "they'd", "i", "you", "we", "they", "do", "not", "really", "if", "to",
+          "feel", "looks", "look", "seems", "seem", "things", "something"}
+# after a negation these cancel it: "never pass it without room", "don't stop giving it room"
+CANCELLING_NEGATORS = {"without", "stop", "quit", "stopping"}

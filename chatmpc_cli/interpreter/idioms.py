@@ -27,8 +27,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     # distance and care
     (r"\bwithin\s+(?:an\s+|a\s+)?(?:arm'?s?\s+)?(?:reach|length|touching\s+distance)\s+of\b", "near"),
     (r"\barm'?s?\s+length\b", "distance"),
-    (r"\bcan(?:no|')?t\s+be\s+too\s+(?:careful|cautious)\b", "be careful"),
-    (r"\bcan\s+never\s+be\s+too\s+(?:careful|cautious)\b", "be careful"),
+    (r"\bcan(?:no|')?t\s+be\s+too\s+(?:careful|cautious)\b|\bcan\s+never\s+be\s+too\s+(?:careful|cautious)\b",
+     "be careful"),
     (r"\b(?:steer|steering|steered|swerve|swerving|swerved|veer|veering|veered|detour|detouring)\s+"
      r"(?:around|round|away\s+from)\b", "avoiding"),
     (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:around|round|near|by|past)\b)", "be gentle"),

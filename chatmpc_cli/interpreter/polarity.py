@@ -32,23 +32,17 @@ import re
 from dataclasses import dataclass
 
 from .cues import (  # the words this layer reads
-    AWAY, BREAKS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT, COPULA, DISPOSE, EMPHASIS,
-    EXCESS_CLAUSE, EXCESS_NEXT, FILLER, FRAIL, FRAIL_VERBS, LESS, LOCATIVE, MODALS, MODIFIED, NEAR_MISS,
-    NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, ROOM, SAME_AS_BEFORE,
-    SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, UN_WORDS, WORRY,
+    AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT, COPULA,
+    DISPOSE, EMPHASIS, EXCESS_CLAUSE, EXCESS_NEXT, FILLER, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS,
+    MODIFIED, NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, ROOM,
+    SAME_AS_BEFORE, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY,
 )
 from .idioms import plain
-
-_TOWARDS = {"go", "get", "come", "move", "drive", "pass", "stay", "keep", "be", "going", "getting", "coming", "moving",
-            "driving", "passing", "staying", "keeping", "went", "got", "came", "drove", "passed", "stayed", "kept",
-            "so", "too", "very", "that", "this", "more", "any", "anywhere", "nowhere", "not", "right", "pretty",
-            "quite", "as", "even", "fairly", "real", "really", "bit", "little", "lot", "much", "far", "way", "venture",
-            "wander", "stray", "roll", "steer", "edge", "inch", "creep", "nudge", "run", "ride", "swing"}
 
 
 def _towards(word: str) -> bool:
     """A word of going somewhere, or of degree, before "near" ("wandering near", "so near")."""
-    return any(form in _TOWARDS for form in (word, word[:-3], word[:-2], word[:-1]))
+    return any(form in TOWARDS for form in (word, word[:-3], word[:-2], word[:-1]))
 
 
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
@@ -171,7 +165,7 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         elif scant and w in ROOM:
             votes.append((-1, w))
             negation = None
-        elif w in NEGATORS and negation is not None and w in ("without", "stop", "quit", "stopping"):
+        elif w in CANCELLING_NEGATORS and negation is not None:
             negation = None      # "never pass it without room", "don't stop giving it room": the two cancel
         elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
@@ -238,15 +232,11 @@ class _Mood:
                    scant=any(a in SCANT_BEFORE and b in SCANT for a, b in pairs))
 
 
-_LIKING = {"would", "i'd", "you'd", "we'd", "they'd", "i", "you", "we", "they", "do", "not", "really", "if", "to",
-           "feel", "looks", "look", "seems", "seem", "things", "something"}
-
-
 def _before_comparison(words: list[str]) -> list[str]:
     """The words before a comparison ("stop avoiding it like it's going to bite", "as if it
     were glass"): what follows mocks the caution, it asks nothing itself."""
     for k, w in enumerate(words):
-        if k and (w == "like" and words[k - 1] not in _LIKING or w in ("if", "though") and words[k - 1] == "as"):
+        if k and (w == "like" and words[k - 1] not in LIKING or w in ("if", "though") and words[k - 1] == "as"):
             return words[:k - (w != "like")]
     return words
 
