@@ -12,7 +12,7 @@ from .text import _tokenize
 _OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that", "these", "those",
             "from", "around", "near", "past", "by", "to", "of", "with", "about", "for", "beside", "behind",
             "toward", "towards", "into", "at", "off", "avoid", "hug", "mind", "both"}
-_FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", "you", "me", "him", "her", "us",
+FUNCTION_WORDS = _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", "you", "me", "him", "her", "us",
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
              "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}

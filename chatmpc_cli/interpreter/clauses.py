@@ -6,14 +6,17 @@ import re
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from .mentions import Mention, find_mentions
+from .mentions import EXCEPT, Mention, find_mentions
 from .text import PLACEHOLDER, _Token, _tokenize
 
 _HARD = re.compile(r"^[.!?;]+$")
 _CLITIC = re.compile(r"['\u2019]s$", re.IGNORECASE)
 _SOFT_PUNCT = {",", ":", "\u2014", "\u2013", "-", "--", "(", ")", "\""}
 _SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "however", "yet",
-                "meanwhile", "also", "plus", "because", "since", "otherwise", "instead"}
+                "meanwhile", "also", "plus", "because", "since", "otherwise", "instead", "except", "besides",
+                "excluding"}
+# "everything except the mirror": what follows is left out of the clause before, never borrows its predicate
+_EXCEPT_WORDS = {"except", "besides", "excluding"}
 _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "yet", "instead", "otherwise"}
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
@@ -80,8 +83,18 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
             sentence += 1
             lead = ""
 
+    skip = 0
     for k, tok in enumerate(tokens):
+        if skip:
+            skip -= 1
+            continue
         if k in no_split or k in in_mention:
+            continue
+        after_all = k and in_mention.get(k - 1) is not None and in_mention[k - 1].kind == "all"
+        phrase = next((n for n in (2, 1) if after_all and tuple(t.low for t in tokens[k:k + n]) in EXCEPT), 0)
+        if phrase:
+            close(k, "except", False)     # "everything but the mirror", "all of them apart from the cow"
+            start, skip = k + phrase, phrase - 1
             continue
         if _HARD.match(tok.text):
             close(k, "", hard=True)
@@ -98,6 +111,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
                         seg.types.append(mm.type)
             elif tokens[k].low not in _BARE_WORDS and tokens[k].text not in _SOFT_PUNCT:
                 seg.bare = False
+        if seg.lead in _EXCEPT_WORDS:
+            seg.bare = False
 
     # a bare list of types borrows the predicate of its neighbour in the same sentence
     content = [s for s in segments if not s.bare]
@@ -137,7 +152,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     out: list[Unit] = []
     for unit in units:
         unit_types = tuple(t for t in types if any(t in s.types for s in unit))
-        pieces = tuple(p for p in (_placeholder_text(text, tokens, s, in_mention, no_split) for s in unit) if p)
+        pieces = tuple(("except " + p if s.lead in _EXCEPT_WORDS else p)
+                       for p, s in ((_placeholder_text(text, tokens, s, in_mention, no_split), s) for s in unit) if p)
         out.append(Unit(", ".join(pieces), unit_types, pieces))
     return out, mentions
 

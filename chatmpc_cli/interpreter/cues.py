@@ -30,11 +30,14 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
           "disturb", "wake", "upset", "startle", "spook", "elderly", "frail", "infirm", "pregnant", "blind", "cane",
           "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim", "rare", "syringe",
-          "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades"}
+          "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades", "bites", "chew", "chews",
+          "nibble", "nibbles", "peck", "pecks", "kick", "kicks", "kicked", "nip", "nips", "sting", "stings", "claw",
+          "claws", "butt", "butts", "headbutt", "headbutts", "charge", "charges", "lunge", "lunges", "trip",
+          "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
-           "tame", "docile", "friendly", "placid"}
+           "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",

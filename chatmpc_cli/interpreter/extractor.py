@@ -14,13 +14,14 @@ from .classifier import IntentClassifier, _trained_classifier, features
 from .clauses import Unit, split_units
 from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
+from .kinds import kind_mentions
 from .lexicon import wordnet
-from .mentions import Mention, _english_words, find_mentions
+from .mentions import Mention, _english_words, find_mentions, own_words_dropped
 from .nouns import NounMatcher
 from .polarity import comparative, ellipsis
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
-from .text import APOSTROPHES, check_prompt, correct_spelling, strip_negation
+from .text import APOSTROPHES, _tokenize, check_prompt, correct_spelling, strip_negation
 from .updater import Updater, UpdateState, get_updater
 
 _WISH = [CLASSES.index("away"), CLASSES.index("closer")]
@@ -124,10 +125,14 @@ class Interpreter:
 
     def _mentions(self, text: str) -> list[Mention]:
         mentions = find_mentions(text, self.types, self.aliases)
+        mentions += kind_mentions(text, mentions, self.types, wordnet())
         if self._nouns is not None:
             # a word that names another kind of the same thing is no typo ("tricycle" for bicycle)
             mentions = [m for m in mentions if m.kind != "typo" or " " in m.text or not self._nouns.kin(m.text, m.type)]
             mentions += self._nouns.mentions(text, mentions, self._noun_words)
+            lexical = self._nouns.lexical
+            mentions = own_words_dropped(mentions, [t.low for t in _tokenize(text)],
+                                         lexical.is_body_part if lexical is not None else None)
         return mentions
 
     def extract(self, prompt: str) -> Intent:
@@ -198,6 +203,11 @@ class Interpreter:
                 notes.append(f"read '{m.text}' as {m.type} ({why}similarity {m.similarity:.2f})")
             elif m.kind in ("typo", "part") or (m.kind == "name" and not m.exact):
                 notes.append(f"read '{m.text}' as {m.type}")
+        kinds: dict[str, list[str]] = {}
+        for m in mentions:
+            if m.kind == "kind":
+                kinds.setdefault(m.text, []).append(m.type)
+        notes += [f"read '{w}' as {' and '.join(ts)}" for w, ts in kinds.items()]
         return list(dict.fromkeys(notes))
 
     def interpret(

@@ -43,6 +43,12 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"|millimetres|millimeters|a\s+hair|a\s+whisker)\s+(?:away\s+)?(?:from|off)\b", "near miss"),
     (r"\b(you|robot)\s+(were|was|got|came|went|drove|passed)\s+right\s+on\s+top\s+of\b", r"\1 \2 too close to"),
     (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
+    (r"\b(?:the\s+)?long\s+way\s+(?:a)?round\b", "detour"),
+    (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
+     r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
+    # a minimizer: "it's just a suitcase", "only an old box" -- it does not matter much
+    (r"\b(?:just|only|merely|nothing\s+but)\s+(?:a|an|some)\s+(?!(?:bit|little|touch|tad|hair|few|moment|second|tiny|"
+     r"slight|smidge|fraction|foot|metre|meter|inch|step|notch|couple)\b)", "junk "),
     # contact told of the last run
     (r"\b(you|robot)\s+((?:almost|nearly|practically|just\s+about|all\s+but)\s+)?(?:ran|drove|bumped|crashed"
      r"|banged|smashed|plowed|ploughed)\s+(?:right\s+)?(?:into|over)\b(?!\s+to\b)", r"\1 \2hit"),

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 from .embedding import ModelError, default_model_path
 from .text import _plain, _tokenize
@@ -18,6 +18,17 @@ _GENERIC = [
     ("all", "three"), ("all", "four"), ("all", "five"), ("all", "six"), ("the", "three", "of", "them"),
     ("the", "four", "of", "them"), ("the", "five", "of", "them"),
 ]
+# Words for "the others": every type the prompt does not name ("careful with the cat; the rest is fine").
+_OTHERS = [
+    ("the", "rest"), ("all", "the", "rest"), ("the", "rest", "of", "them"), ("the", "others"), ("all", "the", "others"),
+    ("everything", "else"), ("anything", "else"), ("everyone", "else"), ("everybody", "else"), ("all", "else"),
+    ("the", "other", "ones"), ("the", "other", "obstacles"), ("the", "other", "things"), ("the", "other", "stuff"),
+    ("all", "the", "other", "obstacles"), ("all", "the", "other", "things"), ("every", "other", "obstacle"),
+    ("all", "other", "obstacles"), ("the", "remaining", "ones"), ("whatever", "else"),
+]
+# After a word for every obstacle, the ones left out: "everything except the mirror".
+EXCEPT = {("except",), ("besides",), ("excluding",), ("but",), ("apart", "from"), ("other", "than"), ("aside", "from"),
+           ("save", "for"), ("except", "for"), ("bar",)}
 # Words for "the two just named": the types the prompt names, or both types of a room of two.
 _BOTH = {("both", "of", "them"), ("the", "two", "of", "them"), ("the", "pair", "of", "them")}
 # "all three": every type, when the room has that many.
@@ -36,7 +47,7 @@ class Mention:
     start: int
     end: int
     text: str
-    kind: str = "name"          # name, alias, typo, part, all (words for every obstacle), near (a nearby noun)
+    kind: str = "name"          # name, alias, typo, part, all (words for every obstacle), kind (kinds.py), near (a nearby noun)
     similarity: float = 1.0     # for kind "near": cosine similarity of the noun to the type
     relation: str = ""          # for kind "near": what WordNet says of the noun and the type ("" for nothing)
     sure: bool = True           # for kind "near": sure enough to apply without asking
@@ -173,15 +184,61 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
             continue
         taken.update(range(start, end))
         mentions.append(Mention(t, start, end, text[tokens[start].start:tokens[end - 1].end], kind))
-    for phrase in sorted(_GENERIC, key=len, reverse=True):
+    mentions = own_words_dropped(mentions, lows)
+    named = list(mentions)
+    for phrase in sorted(_GENERIC + _OTHERS, key=len, reverse=True):
         n = len(phrase)
         for i in range(len(tokens) - n + 1):
             if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
                 taken.update(range(i, i + n))
-                for t in _generic_types(phrase, mentions, types):
-                    mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
+                left_out = _left_out(lows, i + n, named)
+                if phrase in _OTHERS:
+                    left_out |= {m.type for m in named}
+                for t in _generic_types(phrase, named, types):
+                    if t not in left_out:
+                        mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
     mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
     return mentions
+
+
+_OWNERS = {"your", "my", "our", "his", "her", "their"}
+_ROBOT = {"robot", "robot's", "bot"}
+_OF_THE = {("on", "your"), ("of", "your"), ("on", "the"), ("of", "the")}
+
+
+def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
+                      body_part: Callable[[str], bool] | None = None) -> list[Mention]:
+    """Without the words that are not an obstacle of the room: a type's name said as a possessive
+    before another type ("the potter's wheel" is the wheel), a part of a name said of the robot
+    ("the wheels on your robot", "your wheels"), and, given ``body_part``, a body part said with
+    its owner ("my chest is sore")."""
+    starts = {m.start for m in mentions}
+    out = []
+    for m in mentions:
+        if m.text.lower().endswith(("'s", "\u2019s")) and m.end in starts:
+            continue
+        before = lows[m.start - 1] if m.start else ""
+        robots = tuple(lows[m.end:m.end + 2]) in _OF_THE and m.end + 2 < len(lows) and lows[m.end + 2] in _ROBOT
+        if robots or m.kind in ("part", "near", "typo", "alias") and (
+                before == "your" or before in _OWNERS and body_part is not None and body_part(m.text)):
+            continue
+        out.append(m)
+    return out
+
+
+def _left_out(lows: Sequence[str], end: int, named: Sequence[Mention]) -> set[str]:
+    """The types named right after "except", "apart from" ... that follow a word for every obstacle."""
+    for phrase in EXCEPT:
+        if tuple(lows[end:end + len(phrase)]) == phrase:
+            after = end + len(phrase)
+            out: set[str] = set()
+            for m in sorted(named, key=lambda m: m.start):
+                if m.start >= after and all(w in ("the", "a", "my", "and", "or", ",", "that", "this", "your")
+                                            for w in lows[after:m.start]):
+                    out.add(m.type)
+                    after = m.end
+            return out
+    return set()
 
 
 def _generic_types(phrase: tuple[str, ...], mentions: Sequence[Mention], types: Sequence[str]) -> list[str]:

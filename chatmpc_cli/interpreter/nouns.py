@@ -121,6 +121,12 @@ class Lexical:
             return False
         return any(self.wordnet.synset(o).words[0] in _PLACES for o in self.wordnet.ancestors(meanings[0], 6))
 
+    def is_body_part(self, noun: str) -> bool:
+        """Does the noun mostly mean a part of the body ("my chest", "her back")?"""
+        meanings = self.wordnet.senses(noun)
+        return bool(meanings) and any(
+            self.wordnet.synset(o).words[0] == "body part" for o in self.wordnet.ancestors(meanings[0], 8))
+
     def judges(self, noun: str, type_name: str) -> bool:
         """Does WordNet know both words whole (not only by their last word)?"""
         return all(found and not extra for found, extra in (self._meanings(noun, False), self._meanings(type_name, True)))

@@ -167,6 +167,8 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
             negation = None
         elif w in CANCELLING_NEGATORS and negation is not None:
             negation = None      # "never pass it without room", "don't stop giving it room": the two cancel
+        elif w == "not" and negation is not None and k - negation == 1 and seg[negation] == "not":
+            negation = None      # "don't NOT give it room": the two cancel
         elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None and not excess else +1, w))
@@ -251,10 +253,19 @@ def polarity(text: str) -> Polarity:
         return Polarity(-1, ("-near miss",))
     votes = []
     polite = False
-    for seg, lead in _segments(_before_comparison(words)):
+    before = _before_comparison(words)
+    for seg, lead in _segments(before):
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
+    if any(w in STATE for _, w in votes) and any(w in FRAIL for _, w in votes):
+        votes = [(s, w) for s, w in votes if w not in STATE]     # "they're empty and tip over"
+    if not votes and before and len(before) < len(words):
+        mood = _Mood.of(before, False)
+        if mood.past or mood.excess:
+            votes = [(+1, "like")]     # "why did you go around it like it would bite": too careful
+        elif before[0] in ("treat", "handle"):
+            votes = [(-1, "like")]     # "treat it like it's made of glass"
     cues = tuple(f"{'+' if s > 0 else '-'}{w}" for s, w in votes)
     if not votes or (any(s > 0 for s, _ in votes) and any(s < 0 for s, _ in votes)):
         return Polarity(0, cues)

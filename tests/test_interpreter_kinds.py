@@ -1,0 +1,62 @@
+"""Words for several types at once and words that are not the room's obstacles, on the real
+sentence model and WordNet: "the rest", "everything except ...", kinds ("every animal"), a
+possessive before another type ("the potter's wheel"), the robot's own parts and the user's body."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatmpc_cli.interpreter import Interpreter, polarity
+
+ROOM = ("cat", "sofa", "bookshelf", "bicycle")
+WARD = ("dog", "armchair", "nurse", "oxygen tank")
+STUDIO = ("potter", "pottery wheel", "tool chest")
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return Interpreter(("vase", "toy")).load()
+
+
+def marker(paper, types, prompt):
+    return dict(paper.with_types(types).extract(prompt).marker)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("types, prompt, expected", [
+    # the others: every type the prompt does not name
+    (ROOM, "Keep clear of the cat; everything else you may pass closely.", (-1, +1, +1, +1)),
+    (ROOM, "Be gentle with the bookshelf, the others can be passed tighter.", (+1, +1, -1, +1)),
+    # everything except: left out of that clause, read in its own
+    (ROOM, "Go closer to all of them except the cat.", (0, +1, +1, +1)),
+    (ROOM, "You may hug everything but the bicycle.", (+1, +1, +1, 0)),
+    (ROOM, "Pass closer to everything apart from the sofa, which needs a wide berth.", (+1, -1, +1, +1)),
+    # a kind of obstacle names the types below it
+    (WARD, "Give the animals more room.", (-1, 0, 0, 0)),
+    (WARD, "Please be careful around the people here.", (0, 0, -1, 0)),
+    (WARD, "The furniture is sturdy, you can pass it closer.", (0, +1, 0, 0)),
+    (WARD, "Keep your distance from the pet.", (-1, 0, 0, 0)),
+    (WARD, "Keep more distance from the animal doctor.", (0, 0, 0, 0)),     # a doctor, not an animal
+    # a possessive before another type, the robot's parts, the user's body
+    (STUDIO, "You can pass the potter's wheel closer.", (0, +1, 0)),
+    (STUDIO, "The wheels on your robot are squeaking.", (0, 0, 0)),
+    (STUDIO, "My chest hurts from carrying clay all day.", (0, 0, 0)),
+])
+def test_words_for_several_types_and_words_that_are_none(paper, types, prompt, expected):
+    assert marker(paper, types, prompt) == dict(zip(types, expected)), prompt
+
+
+@pytest.mark.parametrize("clause, sign", [
+    ("don't NOT keep your distance from the object", -1),          # a doubled negation cancels
+    ("it's only a cardboard object, nothing to worry about", +1),  # a minimizer: it does not matter
+    ("take the long way around the object", -1),
+    ("you circled the object like it was a bomb", +1),             # mocking the caution of the last run
+    ("treat the object like it is made of glass", -1),
+    ("the object kicks when startled", -1),
+    ("the object is calm and old", +1),
+    ("that object weighs ninety kilos", +1),
+    ("the object is empty but tips over easily", -1),              # what it is like outweighs its state
+    ("the object cables are lying all over the place", -1),
+])
+def test_reasons_and_idioms_of_the_polarity_layer(clause, sign):
+    assert polarity(clause).sign == sign, (clause, polarity(clause))
