@@ -2,6 +2,7 @@
 
     python benchmarks/scale.py [--quick] [--seeds 3] [--json PATH] [--plot PATH]
                                [--J 2,5] [--N 8,16] [--compare before:newton=False]
+                               [--compare "before:source='/path/to/checkout'"]
 
 Every cell of the grid J obstacles x horizon N (J in 2, 5, 10, 20, 40 and N in
 8, 16, 32; ``--quick``: J in 2, 5 and N = 8, one seed) is measured on
@@ -26,6 +27,9 @@ barrier violation on either side; any difference is listed under the table.
 ``--compare LABEL:KEY=VALUE,...`` also runs controllers of ours built with
 other keyword arguments on the same environments, in the same run (each its
 first episode before IPOPT's, its second after), and prints a table for each.
+The key ``source`` names a directory holding another ``chatmpc_cli`` (a
+checkout of an earlier commit, say): that variant is its controller, so a
+change is measured before and after in one run.
 """
 
 from __future__ import annotations
@@ -46,6 +50,7 @@ for _p in (str(_HERE.parent), str(_HERE)):
 
 from chatmpc_cli.environment import parse_environment  # noqa: E402
 from scale_report import markdown_table, plot, print_table, variant_reports  # noqa: E402
+from scale_sources import controller_class  # noqa: E402
 
 GRID_J = (2, 5, 10, 20, 40)
 GRID_N = (8, 16, 32)
@@ -100,8 +105,6 @@ def run_environment(env, clock=None, variants=None) -> dict:
     """
     from reference_casadi import ReferenceController, barrier_violations, run_reference_episode
 
-    from chatmpc_cli.controller import Controller
-
     gamma = {"obstacle": GAMMA}
     gamma_vec = env.gamma_vector(gamma)
     reference = ReferenceController(env)
@@ -109,6 +112,7 @@ def run_environment(env, clock=None, variants=None) -> dict:
         reference.clock = clock
     controllers, out = {}, {}
     for label, kwargs in {"ours": {}, **(variants or {})}.items():
+        Controller, kwargs = controller_class(kwargs)
         t0 = time.perf_counter()
         controllers[label] = Controller(env, **kwargs)
         out[label] = {"build_seconds": time.perf_counter() - t0, "differences": []}
@@ -219,13 +223,14 @@ def _unknown_settings(variants: dict) -> str:
     """What is wrong with the variants' keyword arguments for Controller, or ''."""
     import inspect
 
-    from chatmpc_cli.controller import Controller
-
-    signature = inspect.signature(Controller)
     for label, kwargs in variants.items():
+        source = kwargs.get("source")
+        if source is not None and not (Path(str(source)) / "chatmpc_cli" / "__init__.py").is_file():
+            return f"--compare {label}: source {source!r} holds no chatmpc_cli package"
         try:
-            signature.bind(None, **kwargs)
-        except TypeError as exc:
+            Controller, rest = controller_class(kwargs)
+            inspect.signature(Controller).bind(None, **rest)
+        except (TypeError, ImportError) as exc:
             return f"--compare {label}: {exc}"
     return ""
 
