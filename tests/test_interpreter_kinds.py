@@ -31,6 +31,8 @@ def marker(paper, types, prompt):
     (ROOM, "Go closer to all of them except the cat.", (0, +1, +1, +1)),
     (ROOM, "You may hug everything but the bicycle.", (+1, +1, +1, 0)),
     (ROOM, "Pass closer to everything apart from the sofa, which needs a wide berth.", (+1, -1, +1, +1)),
+    (ROOM, "Everything except the cat can be passed a bit closer.", (0, +1, +1, +1)),   # the predicate after
+    (ROOM, "All of them but the sofa need more room.", (-1, 0, -1, -1)),
     # a kind of obstacle names the types below it
     (WARD, "Give the animals more room.", (-1, 0, 0, 0)),
     (WARD, "Please be careful around the people here.", (0, 0, -1, 0)),
@@ -57,6 +59,7 @@ def test_words_for_several_types_and_words_that_are_none(paper, types, prompt, e
     ("that object weighs ninety kilos", +1),
     ("the object is empty but tips over easily", -1),              # what it is like outweighs its state
     ("the object cables are lying all over the place", -1),
+    ("its base is glued to the floor", +1),
 ])
 def test_reasons_and_idioms_of_the_polarity_layer(clause, sign):
     assert polarity(clause).sign == sign, (clause, polarity(clause))

@@ -35,6 +35,7 @@ class _Segment:
     lead: str  # the conjunction or punctuation before it
     types: list[str] = field(default_factory=list)
     bare: bool = True
+    host: "_Segment | None" = None   # the clause whose predicate this is ("everything except X | can be passed")
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
         if seg.lead in _EXCEPT_WORDS:
             seg.bare = False
 
+    segments = _predicates_after_exceptions(segments, in_mention)
+
     # a bare list of types borrows the predicate of its neighbour in the same sentence
     content = [s for s in segments if not s.bare]
     for seg in segments:
@@ -134,6 +137,9 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     units: list[list[_Segment]] = []
     pending: list[_Segment] = []
     for idx, seg in enumerate(content):
+        if seg.host is not None:
+            next(u for u in units if seg.host in u).append(seg)
+            continue
         if seg.types:
             units.append(pending + [seg])
             pending = []
@@ -156,6 +162,22 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
                        for p, s in ((_placeholder_text(text, tokens, s, in_mention, no_split), s) for s in unit) if p)
         out.append(Unit(", ".join(pieces), unit_types, pieces))
     return out, mentions
+
+
+def _predicates_after_exceptions(segments: list[_Segment], in_mention: dict[int, Mention]) -> list[_Segment]:
+    """"Everything except the statue can be passed closer": the words after the types left out
+    are the predicate of the clause before, not of those types."""
+    out: list[_Segment] = []
+    for seg in segments:
+        ends = [m.end for k in range(seg.start, seg.end) if (m := in_mention.get(k)) is not None]
+        host = out[-1] if out and out[-1].sentence == seg.sentence else None
+        if seg.lead in _EXCEPT_WORDS and ends and max(ends) < seg.end and host is not None and host.types:
+            host.bare = False
+            out.append(_Segment(seg.sentence, seg.start, max(ends), seg.lead, list(seg.types), False))
+            out.append(_Segment(seg.sentence, max(ends), seg.end, "", [], False, host))
+        else:
+            out.append(seg)
+    return out
 
 
 def _placeholder_text(

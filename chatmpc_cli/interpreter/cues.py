@@ -37,7 +37,8 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
-           "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing"}
+           "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
+           "glued", "nailed", "cemented", "welded", "riveted", "clamped"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
