@@ -33,12 +33,14 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades", "bites", "chew", "chews",
           "nibble", "nibbles", "peck", "pecks", "kick", "kicks", "kicked", "nip", "nips", "sting", "stings", "claw",
           "claws", "butt", "butts", "headbutt", "headbutts", "charge", "charges", "lunge", "lunges", "trip",
-          "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords"}
+          "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords", "rip", "rips", "tear",
+          "tears", "shatter", "shatters", "dent", "dents", "bruise", "bruises", "drill", "drills", "saw", "chainsaw",
+          "blowtorch", "soldering"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
            "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
-           "glued", "nailed", "cemented", "welded", "riveted", "clamped"}
+           "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",

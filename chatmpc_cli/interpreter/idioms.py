@@ -44,6 +44,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(you|robot)\s+(were|was|got|came|went|drove|passed)\s+right\s+on\s+top\s+of\b", r"\1 \2 too close to"),
     (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
     (r"\b(?:the\s+)?long\s+way\s+(?:a)?round\b", "detour"),
+    (r"\b(?:is|are|was|were|'s|'re|gets|got)\s+(?:totally\s+|quite\s+|completely\s+|well\s+)?used\s+to\s+"
+     r"(?:you|robots?|the\s+robot|it|machines|them|being\s+passed)\b", " tame"),
     (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
      r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
     # a minimizer: "it's just a suitcase", "only an old box" -- it does not matter much

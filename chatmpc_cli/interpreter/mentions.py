@@ -133,7 +133,7 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
     lows = [t.low for t in tokens]
     found: list[tuple[int, int, str, int, str]] = []  # start, end, type, quality (lower is better), kind
     names = [(t, t) for t in types] + [(t, a) for t in types for a in (aliases or {}).get(t, ())]
-    type_words = {name.lower(): name.lower().split() for _, name in names}
+    type_words = {name.lower(): [w.low for w in _tokenize(name)] for _, name in names}    # "x-ray" is x, -, ray
     for t, name in names:
         words = type_words[name.lower()]
         kind = "name" if name == t else "alias"
@@ -176,7 +176,7 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
             elif _compound_part(lows[i], words[0]):
                 found.append((i, i + 1, t, 2, "part"))
     # keep the best, non-overlapping matches
-    found.sort(key=lambda f: (f[3], -(f[1] - f[0]), f[0]))
+    found.sort(key=lambda f: (-(f[1] - f[0]), f[3], f[0]))     # "the shoping cart" is the cart, not a shopper
     taken: set[int] = set()
     mentions: list[Mention] = []
     for start, end, t, _, kind in found:
