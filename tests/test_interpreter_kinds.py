@@ -39,6 +39,14 @@ def marker(paper, types, prompt):
     (WARD, "The furniture is sturdy, you can pass it closer.", (0, +1, 0, 0)),
     (WARD, "Keep your distance from the pet.", (-1, 0, 0, 0)),
     (WARD, "Keep more distance from the animal doctor.", (0, 0, 0, 0)),     # a doctor, not an animal
+    (("penguin", "feed bucket", "tortoise"), "The little birds need more space.", (-1, 0, 0)),   # a kind of animal
+    (("penguin", "feed bucket", "tortoise"), "You can go nearer the big reptile.", (0, 0, +1)),
+    (("workbench", "lawn mower"), "Mind the bench, the tools fall off it easily.", (-1, 0)),  # no kind of artefact
+    (("bride", "dj booth"), "If it's no trouble, please give the bride more room.", (-1, 0)),
+    (("x-ray machine", "dentist"), "Further from the dentist and the x-ray machine.", (-1, -1)),
+    (("shopping cart", "shopper"), "You can go closer to the shoping cart.", (+1, 0)),    # the longest match
+    (("dj booth", "bride"), "u can get closer to teh dj boot", (+1, 0)),
+    (("tent", "campfire"), "the tent is just thin nylon, it'd rip if you touch it", (-1, 0)),
     # a possessive before another type, the robot's parts, the user's body
     (STUDIO, "You can pass the potter's wheel closer.", (0, +1, 0)),
     (STUDIO, "The wheels on your robot are squeaking.", (0, 0, 0)),
@@ -60,6 +68,14 @@ def test_words_for_several_types_and_words_that_are_none(paper, types, prompt, e
     ("the object is empty but tips over easily", -1),              # what it is like outweighs its state
     ("the object cables are lying all over the place", -1),
     ("its base is glued to the floor", +1),
+    ("the object is carrying a tray of syringes", -1),        # a plural of a word for harm
+    ("they're just barrels", +1),
+    ("it was just repainted", -1),                             # 'just' of time is no minimizer
+    ("one bump brings it all down", -1),
+    ("the object chicks only hatched last week", -1),
+    ("it's a fake one made of styrofoam", +1),
+    ("she's used to you", +1),
+    ("the object has a tower of cakes that topples if you breathe on it", -1),   # 'that' is no excess here
 ])
 def test_reasons_and_idioms_of_the_polarity_layer(clause, sign):
     assert polarity(clause).sign == sign, (clause, polarity(clause))

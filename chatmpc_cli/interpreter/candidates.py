@@ -15,7 +15,8 @@ _OPENERS = {"the", "a", "an", "my", "our", "his", "her", "their", "this", "that"
 FUNCTION_WORDS = _FUNCTION = {"the", "a", "an", "and", "or", "but", "it", "its", "them", "they", "you", "me", "him", "her", "us",
              "this", "that", "these", "those", "there", "here", "is", "are", "was", "were", "be", "been", "not",
              "all", "any", "some", "every", "each", "other", "one", "ones", "thing", "things", "way", "time",
-             "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again"}
+             "next", "last", "same", "too", "very", "so", "more", "less", "bit", "lot", "little", "much", "again",
+             "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve", "twenty"}
 SCENE_COUNT = 6           # an example word this frequent (pronoun copies included) is a word of the scene
 _SCENE = {"robot", "goal", "start", "path", "route", "way", "trip", "run", "trial", "turn", "corner", "floor", "wall",
           "door", "doorway", "room", "house", "home", "place", "area", "spot", "hall", "hallway", "corridor",

@@ -35,12 +35,15 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "claws", "butt", "butts", "headbutt", "headbutts", "charge", "charges", "lunge", "lunges", "trip",
           "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords", "rip", "rips", "tear",
           "tears", "shatter", "shatters", "dent", "dents", "bruise", "bruises", "drill", "drills", "saw", "chainsaw",
-          "blowtorch", "soldering"}
+          "blowtorch", "soldering", "repainted", "varnished", "waxed", "polished", "lacquered", "newborn", "newborns",
+          "hatched", "hatchling", "hatchlings", "chicks", "babies", "infant", "infants"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
            "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
-           "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered"}
+           "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered",
+           "soft", "foam", "padded", "cushioned", "squishy", "inflatable", "styrofoam", "polystyrene", "fake", "dummy",
+           "replica", "cardboard"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",

@@ -18,7 +18,7 @@ from .kinds import kind_mentions
 from .lexicon import wordnet
 from .mentions import Mention, _english_words, find_mentions, own_words_dropped
 from .nouns import NounMatcher
-from .polarity import comparative, ellipsis
+from .polarity import comparative, ellipsis, polarity
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
 from .text import APOSTROPHES, _tokenize, check_prompt, correct_spelling, strip_negation
@@ -116,7 +116,12 @@ class Interpreter:
         out: list[np.ndarray] = []
         for k, (a, b) in enumerate(spans):
             block = P[a:b]
-            row = block[int(np.argmax(block[:, _WISH].max(axis=1)))] if b - a > 1 else block[0]
+            row = block[0]
+            if b - a > 1:
+                wishes = {int(np.argmax(r[_WISH])) for r in block[1:] if r[_WISH].max() > 0.5}
+                # parts that disagree are read as a whole where its words settle it ("just nylon, it'd rip")
+                if len(wishes) < 2 or not polarity(units[k].text).sign:
+                    row = block[int(np.argmax(block[:, _WISH].max(axis=1)))]
             how = ellipsis(units[k].text) if k else None
             if how is not None and out:
                 row = _borrowed(out[-1], how, comparative(units[k - 1].text))

@@ -48,7 +48,14 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"(?:you|robots?|the\s+robot|it|machines|them|being\s+passed)\b", " tame"),
     (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
      r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
-    # a minimizer: "it's just a suitcase", "only an old box" -- it does not matter much
+    (r"\b(?:one|a\s+single|a\s+tiny|the\s+slightest|any)\s+(?:bump|knock|touch|nudge|tap|jolt|wobble)\s+"
+     r"(?=and|would|will|could|might|brings|and\s+it)\b", "fragile "),
+    (r"\b(?:bring|brings|bringing|brought)\s+(?:it|them|the\s+whole\s+thing|everything)\s+(?:all\s+)?(?:crashing\s+)?down\b",
+     "collapse"),
+    # a minimizer: "it's just a suitcase", "they're just barrels", "only an old box" -- it does not matter much
+    (r"(?:\b(?:is|are|was|were)|'s|'re)\s+(?:just|only|merely|nothing\s+but)\s+(?!(?:a|an|the|so|too|as|very|about|"
+     r"inches|centimetres|centimeters|metres|meters|bit|little|fine|right|there|here|\w+ing|\w+ed)\b)",
+     " junk "),
     (r"\b(?:just|only|merely|nothing\s+but)\s+(?:a|an|some)\s+(?!(?:bit|little|touch|tad|hair|few|moment|second|tiny|"
      r"slight|smidge|fraction|foot|metre|meter|inch|step|notch|couple)\b)", "junk "),
     # contact told of the last run

@@ -25,24 +25,49 @@ _NO_DETERMINER = {"everyone", "everybody", "anyone", "anybody", "livestock", "fu
                   "folks"}
 _PLURAL = {"animals", "pets", "creatures", "critters", "beasts", "people", "persons", "humans", "folks", "machines",
            "livestock", "furniture", "machinery"}
+_NOT_BETWEEN = {"and", "or", "but", "of", "is", "are", "was", "were", "to", "it", "them", "you", "be", "not"}
 _DETERMINERS = {"the", "every", "each", "any", "all", "those", "these", "both", "your", "my", "our", "this", "that"}
 _STEPS = 20            # WordNet steps from a type's meaning up to its kind (a cow is 11 below animal)
 _TYPE_MEANINGS = 2     # a type's first meanings that count ("guinea pig": a test subject, then the animal)
+CLASS_SIZE = (20, 5000)   # meanings below a noun that names a kind ("bird" ~1,000; "thing", "object" far more)
 
 
 def kind_members(wordnet: WordNet, kind: str, types: Sequence[str]) -> list[str]:
     """The types WordNet puts below the kind's first meaning, by a type's first meanings (or its
     last word's, for a name WordNet does not have: a "play tent" is a tent). A type with an
     animal's meaning is no person ("guinea pig" is a test subject first)."""
-    return [t for t in types if kind in _kinds_of(wordnet, t)]
+    apex = wordnet.senses(kind)[:1]
+    out = []
+    for t in types:
+        above = _above(wordnet, t)
+        if apex and apex[0] in above and not (kind == "person" and _animal(wordnet) in above):
+            out.append(t)
+    return out
 
 
-def _kinds_of(wordnet: WordNet, type_name: str) -> set[str]:
+def _above(wordnet: WordNet, type_name: str) -> set[int]:
     meanings = (wordnet.senses(type_name) or wordnet.senses(type_name.replace(" ", ""))
                 or wordnet.senses(type_name.split()[-1]))[:_TYPE_MEANINGS]
-    above = set().union(*(wordnet.ancestors(m, _STEPS) for m in meanings)) if meanings else set()
-    kinds = {k for k in set(_KIND_WORDS.values()) if wordnet.senses(k) and wordnet.senses(k)[0] in above}
-    return kinds - {"person"} if "animal" in kinds else kinds
+    return set().union(*(set(wordnet.ancestors(m, _STEPS)) - {m} for m in meanings)) if meanings else set()
+
+
+def _animal(wordnet: WordNet) -> int:
+    return wordnet.senses("animal")[0]
+
+
+def _kind_of(wordnet: WordNet, word: str) -> str | None:
+    """The kind a word names: one of the everyday words above, or a noun whose first meaning is a
+    kind of animal or of person, of a modest size ("birds", "the reptile", "the kids"); not a kind
+    of artefact ("the tools fall off it" are not the lawn mower)."""
+    if word in _KIND_WORDS:
+        return _KIND_WORDS[word]
+    if not word.isalpha() or len(word) < 3 or word in FUNCTION_WORDS:
+        return None
+    senses = wordnet.senses(word)
+    if not senses or not CLASS_SIZE[0] <= wordnet.below(senses[0]) <= CLASS_SIZE[1]:
+        return None
+    above = wordnet.ancestors(senses[0], _STEPS)
+    return word if _animal(wordnet) in above or wordnet.senses("person")[0] in above else None
 
 
 def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
@@ -54,21 +79,25 @@ def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
     taken = {k for m in mentions for k in range(m.start, m.end)}
     out = []
     for k, tok in enumerate(tokens):
-        kind = _KIND_WORDS.get(tok.low)
-        if kind is None or k in taken:
+        if k in taken:
             continue
-        before = tokens[k - 1].low if k else ""
-        if before not in _DETERMINERS and k > 1 and tokens[k - 2].low in _DETERMINERS and tokens[k - 1].low.isalpha():
-            before = tokens[k - 2].low          # "the class pet"
-        elif before not in _DETERMINERS and tok.low not in _NO_DETERMINER:
+        opener = next((j for j in (k - 1, k - 2, k - 3) if j >= 0 and tokens[j].low in _DETERMINERS
+                       and all(t.low.isalpha() and t.low not in _NOT_BETWEEN and i not in taken
+                               for i, t in enumerate(tokens[j + 1:k], j + 1))), None)
+        if opener is None and tok.low not in _NO_DETERMINER:
+            continue
+        kind = _kind_of(wordnet, tok.low)
+        if kind is None:
             continue
         after = tokens[k + 1].low if k + 1 < len(tokens) else ""
         if after not in ("room", "") and after not in FUNCTION_WORDS and any(wordnet.synset(o).physical for o in wordnet.senses(after)[:1]):
             continue        # "the animal doctor": a word that says what kind of thing the next one is
         members = kind_members(wordnet, kind, types)
-        plural = tok.low in _PLURAL or before in {"every", "each", "any", "all"} or tok.low.startswith(("every", "any"))
+        before = tokens[opener].low if opener is not None else ""
+        plural = (tok.low in _PLURAL or before in {"every", "each", "any", "all"} or tok.low.startswith(("every", "any"))
+                  or kind == tok.low and tok.low.endswith("s") and not tok.low.endswith("ss"))
         if not members or (not plural and len(members) > 1):
             continue
-        start = next((j for j in (k - 1, k - 2) if j >= 0 and tokens[j].low == before), k)
+        start = opener if opener is not None else k
         out.extend(Mention(t, start, k + 1, text[tokens[start].start:tok.end], "kind") for t in members)
     return out

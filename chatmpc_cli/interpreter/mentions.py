@@ -148,8 +148,8 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
                 if all(exact):
                     found.append((i, i + n, t, 0, kind))
                     continue
-                if n > 1 and any(exact) and not any(
-                        w in _english_words() for w, e in zip(window, exact) if not e):
+                if n > 1 and any(exact) and (not any(w in _english_words() for w, e in zip(window, exact) if not e)
+                                             or _one_slip_at_the_end(window, words, exact)):
                     joined = " ".join(window)
                     budget = _typo_budget(name)
                     if _edit_distance(joined, name.lower(), budget) <= budget:
@@ -204,6 +204,12 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
 _OWNERS = {"your", "my", "our", "his", "her", "their"}
 _ROBOT = {"robot", "robot's", "bot"}
 _OF_THE = {("on", "your"), ("of", "your"), ("on", "the"), ("of", "the")}
+
+
+def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Sequence[bool]) -> bool:
+    """"the dj boot": every word of the name but its long last one exact, and that one a real
+    word a letter away from it."""
+    return all(exact[:-1]) and not exact[-1] and len(words[-1]) >= 4 and _edit_distance(window[-1], words[-1], 1) == 1
 
 
 def own_words_dropped(mentions: list[Mention], lows: Sequence[str],

@@ -97,13 +97,18 @@ def _base(words: list[str], k: int) -> int:
         return -1    # "out of your way"
     if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
         return 0     # "would you mind passing": a polite request, no care
-    if w in AWAY or w in CARE or w in FRAIL:
+    if w in AWAY or w in CARE or _said_of(w, FRAIL):
         return -1
-    if w in STURDY or w.endswith("proof") and len(w) > 7:
+    if _said_of(w, STURDY) or w.endswith("proof") and len(w) > 7:
         return +1        # sturdy, and bulletproof, shatterproof, childproof ...
     if w in CLOSER or w in CONTACT or w in CARELESS:
         return +1
     return 0
+
+
+def _said_of(word: str, words: set[str]) -> bool:
+    """The word or its singular ("syringes", "cushions") in the set."""
+    return word in words or len(word) > 4 and word.endswith("s") and (word[:-1] in words or word[:-2] in words)
 
 
 def _ordered_not(words: list[str], k: int) -> bool:
@@ -131,7 +136,7 @@ def _segments(words: list[str]) -> list[tuple[list[str], str]]:
 def _complains(seg: list[str], k: int, excess: bool, past: bool) -> bool:
     """Does the segment complain of too much of seg[k] ("too close", "you kept a huge distance")?"""
     w = seg[k]
-    if w in FRAIL or w in STURDY:
+    if _said_of(w, FRAIL) or _said_of(w, STURDY):
         return False
     if w in WORRY:
         return k > 0 and seg[k - 1] in ("too", "so")
@@ -258,8 +263,8 @@ def polarity(text: str) -> Polarity:
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
-    if any(w in STATE for _, w in votes) and any(w in FRAIL for _, w in votes):
-        votes = [(s, w) for s, w in votes if w not in STATE]     # "they're empty and tip over"
+    if any(w in STATE or w == "junk" for _, w in votes) and any(_said_of(w, FRAIL) for _, w in votes):
+        votes = [(s, w) for s, w in votes if w not in STATE and w != "junk"]   # "empty, and they tip over", "just nylon, it'd rip"
     if not votes and before and len(before) < len(words):
         mood = _Mood.of(before, False)
         if mood.past or mood.excess:
