@@ -43,7 +43,7 @@ for _p in (str(_ROOT), str(_HERE)):
     if _p not in sys.path:
         sys.path.insert(0, _p)
 
-from chatmpc_cli.environment import load_environment  # noqa: E402
+from chatmpc_cli.environment_file import load_environment  # noqa: E402
 
 PAPER_THETAS = ((0.4, 0.4), (0.2, 0.4), (0.2, 0.8))
 

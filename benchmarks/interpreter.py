@@ -40,7 +40,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 from chatmpc_cli import interpreter as I  # noqa: E402
-from chatmpc_cli.environment import load_environment  # noqa: E402
+from chatmpc_cli.environment_file import load_environment  # noqa: E402
 
 INTENTS = ROOT / "tests" / "data" / "intents"
 TEST2 = INTENTS / "heldout" / "test2.tsv"

@@ -321,7 +321,7 @@ def run_reference_episode(env, gamma: dict, controller: ReferenceController | No
 
 
 if __name__ == "__main__":  # quick look: python benchmarks/reference_casadi.py
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
 
     for name in ("A", "B"):
         env = load_environment(name)

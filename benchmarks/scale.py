@@ -44,7 +44,7 @@ for _p in (str(_HERE.parent), str(_HERE)):
     if _p not in sys.path:
         sys.path.insert(0, _p)
 
-from chatmpc_cli.environment import parse_environment  # noqa: E402
+from chatmpc_cli.environment_file import parse_environment  # noqa: E402
 from scale_report import markdown_table, plot, print_table, variant_reports  # noqa: E402
 
 GRID_J = (2, 5, 10, 20, 40)

@@ -158,7 +158,7 @@ def draw_toy(path: Path) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.parts import Parts
     from chatmpc_cli.study import Episodes, StudySettings, run_loop
     from chatmpc_cli.users import Behaviour, SimulatedUser

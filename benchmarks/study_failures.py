@@ -45,7 +45,7 @@ def classify(record: dict, updater: str, limit: int | None = None,
              first: int | None = None) -> list[tuple[int, str]]:
     import numpy as np
 
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.parts import Parts
     from chatmpc_cli.study import TALK_KEY, Episodes, StudySettings, run_loop, seeds, updater_key
     from chatmpc_cli.study_envs import study_environments

@@ -254,7 +254,7 @@ class Chat:
         self.after_change(change)
 
     def switch(self, arg: str) -> None:
-        from .environment import shipped_environments
+        from .environment_file import shipped_environments
 
         s = self.session
         if not arg:

@@ -23,7 +23,9 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
-from .environment import Environment, load_environment
+from .environment import Environment
+
+from .environment_file import load_environment
 from .files import reason
 from .history import Change, HistoryEntry, now, undone_text
 from .interpreter.updater import DEFAULT_UPDATER, get_updater, state_from_dict, state_to_dict

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER_TRIALS = [

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from chatmpc_cli.environment import parse_environment
+from chatmpc_cli.environment_file import parse_environment
 from chatmpc_cli.controller import VIOLATION_TOLERANCE
 from chatmpc_cli.episode import run_episode
 

@@ -150,7 +150,7 @@ def test_error_goes_through_the_real_entry_point_without_traceback(tmp_path):
 
 def test_runs_with_other_gammas_keep_their_own_pictures_named_by_gamma(tmp_path):
     from chatmpc_cli.drawing import legend_texts
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.episode import run_episode
     from chatmpc_cli.pictures import draw_run, drawing_of
 
@@ -214,7 +214,7 @@ def test_the_fast_imports_leave_every_library_whole():
         """
         import sys
         from chatmpc_cli.lazy import import_plotext
-        from chatmpc_cli.environment import load_environment
+        from chatmpc_cli.environment_file import load_environment
         from chatmpc_cli.episode import run_episode
         episode = run_episode(load_environment("A"))
         assert episode.reached_goal and "cvxpy" not in sys.modules   # the direct path needs no cvxpy

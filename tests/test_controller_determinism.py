@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment, parse_environment
+from chatmpc_cli.environment_file import load_environment, parse_environment
 from chatmpc_cli.episode import run_episode
 
 

@@ -12,7 +12,7 @@ import pytest
 from scipy.optimize import Bounds, NonlinearConstraint, minimize
 
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
 from chatmpc_cli.plant import matrices
 

@@ -11,7 +11,7 @@ from rich.console import Console
 from chatmpc_cli import subproblem_clarabel
 from chatmpc_cli.cli.common import summary_table
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
 from chatmpc_cli.plant import Plant
 from conftest import PAPER_TRIALS, chatmpc

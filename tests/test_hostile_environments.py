@@ -16,8 +16,9 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from chatmpc_cli import environment as E
-from chatmpc_cli.environment import ConfigError, load_environment
+from chatmpc_cli import fields as F
+from chatmpc_cli.environment import ConfigError
+from chatmpc_cli.environment_file import load_environment
 from hostile import GOOD_ENV, STABLE, explain, invoke, record
 
 GOOD = yaml.safe_load(GOOD_ENV)
@@ -64,13 +65,13 @@ def _check_loaded(path, category: str) -> None:
         record(category, "error")
         return
     record(category, "accepted")
-    assert 1 <= len(env.obstacles) <= E.MAX_OBSTACLES and E.MIN_HORIZON <= env.controller.horizon <= E.MAX_HORIZON
-    assert env.controller.max_steps <= E.MAX_STEPS and E.DT_RANGE[0] <= env.controller.dt <= E.DT_RANGE[1]
-    assert len(env.obstacles) * env.controller.horizon <= E.MAX_BARRIER_ROWS
+    assert 1 <= len(env.obstacles) <= F.MAX_OBSTACLES and F.MIN_HORIZON <= env.controller.horizon <= F.MAX_HORIZON
+    assert env.controller.max_steps <= F.MAX_STEPS and F.DT_RANGE[0] <= env.controller.dt <= F.DT_RANGE[1]
+    assert len(env.obstacles) * env.controller.horizon <= F.MAX_BARRIER_ROWS
     numbers = [*env.start, *env.goal, env.controller.goal_tolerance, env.controller.u_max]
     numbers += [x for o in env.obstacles for x in (*o.position, o.margin)]
-    assert all(np.isfinite(numbers)) and max(abs(x) for x in numbers) <= E.MAX_COORDINATE
-    assert all(len(t) <= E.MAX_NAME_CHARS and t.isprintable() for t in env.types)
+    assert all(np.isfinite(numbers)) and max(abs(x) for x in numbers) <= F.MAX_COORDINATE
+    assert all(len(t) <= F.MAX_NAME_CHARS and t.isprintable() for t in env.types)
 
 
 @settings(max_examples=400, suppress_health_check=list(HealthCheck), **STABLE)
@@ -173,23 +174,23 @@ def test_a_type_that_is_markup_or_mathtext_is_accepted_and_shown_as_written(tmp_
     assert picture.read_bytes()[:4] == b"\x89PNG"
 
 
-coordinate = st.floats(-E.MAX_COORDINATE, E.MAX_COORDINATE)
+coordinate = st.floats(-F.MAX_COORDINATE, F.MAX_COORDINATE)
 
 
 @settings(max_examples=40, suppress_health_check=list(HealthCheck), **STABLE)
-@given(start=st.tuples(coordinate, coordinate, st.floats(-E.MAX_SPEED, E.MAX_SPEED),
-                       st.floats(-E.MAX_SPEED, E.MAX_SPEED)),
+@given(start=st.tuples(coordinate, coordinate, st.floats(-F.MAX_SPEED, F.MAX_SPEED),
+                       st.floats(-F.MAX_SPEED, F.MAX_SPEED)),
        goal=st.tuples(coordinate, coordinate),
-       obstacles=st.lists(st.tuples(coordinate, coordinate, st.floats(1e-3, E.MAX_COORDINATE)), min_size=1, max_size=4),
-       dt=st.floats(*E.DT_RANGE), u_max=st.floats(1e-3, E.MAX_U), tolerance=st.floats(1e-3, E.MAX_COORDINATE),
-       horizon=st.integers(E.MIN_HORIZON, 12), gamma=st.floats(0.01, 1.0), q=st.floats(*E.WEIGHT_RANGE),
-       r=st.floats(E.MIN_INPUT_WEIGHT, E.WEIGHT_RANGE[1]))
+       obstacles=st.lists(st.tuples(coordinate, coordinate, st.floats(1e-3, F.MAX_COORDINATE)), min_size=1, max_size=4),
+       dt=st.floats(*F.DT_RANGE), u_max=st.floats(1e-3, F.MAX_U), tolerance=st.floats(1e-3, F.MAX_COORDINATE),
+       horizon=st.integers(F.MIN_HORIZON, 12), gamma=st.floats(0.01, 1.0), q=st.floats(*F.WEIGHT_RANGE),
+       r=st.floats(F.MIN_INPUT_WEIGHT, F.WEIGHT_RANGE[1]))
 def test_extreme_environments_within_the_limits_run_and_give_standard_json(start, goal, obstacles, dt, u_max,
                                                                            tolerance, horizon, gamma, q, r):
     """Whatever the limits allow, the control loop runs to an end and its record is standard JSON."""
     import json
 
-    from chatmpc_cli.environment import parse_environment
+    from chatmpc_cli.environment_file import parse_environment
     from chatmpc_cli.episode import run_episode
     from chatmpc_cli.files import json_text
 

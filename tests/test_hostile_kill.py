@@ -22,7 +22,7 @@ from hostile import explain, invoke, record
 SAVER = """
 import sys
 from pathlib import Path
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.files import clean_stale_temps
 from chatmpc_cli.profile import ProfileLock
 from chatmpc_cli.session import Session

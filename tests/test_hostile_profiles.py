@@ -16,7 +16,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.profile import ProfileError, read_profile
 from chatmpc_cli.session import SessionError, open_session
 from hostile import STABLE, explain, invoke, record

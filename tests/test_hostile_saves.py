@@ -13,7 +13,7 @@ import os
 import pytest
 
 from chatmpc_cli import files as files_module
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.profile import read_profile
 from chatmpc_cli.session import Session
 from hostile import explain, folder_made_read_only, invoke, record

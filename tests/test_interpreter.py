@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from chatmpc_cli import interpreter as I
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.interpreter import (
     Interpreter,
     ModelError,

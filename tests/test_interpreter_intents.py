@@ -10,7 +10,8 @@ import pytest
 from rich.console import Console
 
 from chatmpc_cli.chat import Chat
-from chatmpc_cli.environment import ConfigError, load_environment, parse_environment
+from chatmpc_cli.environment import ConfigError
+from chatmpc_cli.environment_file import load_environment, parse_environment
 from chatmpc_cli.interpreter import Interpreter, parse_marker, polarity
 from chatmpc_cli.interpreter.reading import below
 from chatmpc_cli.replay import replay_environment

@@ -13,7 +13,7 @@ import pytest
 from scipy.optimize import nnls
 
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.newton import NewtonKKT
 from test_controller_exact import ExactProblem
 

@@ -8,7 +8,7 @@ import pytest
 from rich.console import Console
 
 from chatmpc_cli.chat import Chat
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
 from chatmpc_cli.interpreter import Intent, check_prompt, get_updater
 from chatmpc_cli.outcome import LABELS, explain, judge

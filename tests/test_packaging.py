@@ -5,7 +5,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
-from chatmpc_cli.environment import load_environment, shipped_environments
+from chatmpc_cli.environment_file import load_environment, shipped_environments
 from conftest import ROOT
 
 
@@ -28,7 +28,7 @@ def test_non_editable_install_finds_its_data(tmp_path):
     )
     assert build.returncode == 0, build.stderr[-2000:]
     code = (
-        "import chatmpc_cli, chatmpc_cli.environment as e, chatmpc_cli.resources as r;"
+        "import chatmpc_cli, chatmpc_cli.environment_file as e, chatmpc_cli.resources as r;"
         "print(chatmpc_cli.__file__); print(e.resolve_environment('A')); print(r.data_path('prompts'));"
         "print(e.load_environment('B').name)"
     )

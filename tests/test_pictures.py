@@ -18,7 +18,7 @@ import pytest
 
 from chatmpc_cli import drawing
 from chatmpc_cli.drawing import TrialDrawing, legend_texts
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
 from chatmpc_cli.pictures import PictureJob, PictureWorker, drawing_of, picture_paths
 from chatmpc_cli.session import Session

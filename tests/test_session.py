@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 
 from chatmpc_cli import files as files_module
-from chatmpc_cli.environment import ConfigError, load_environment
+from chatmpc_cli.environment import ConfigError
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.interpreter import Intent, Interpretation, PromptError, check_prompt, update_theta
 from chatmpc_cli.files import write_atomic
 from chatmpc_cli.profile import PROFILE_FORMAT, ProfileError, read_profile

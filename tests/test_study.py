@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.parts import Parts
 from chatmpc_cli.session import Session
 from chatmpc_cli.study import Episodes, StudySettings, run_loop, run_user, seeds, summarize

@@ -291,7 +291,7 @@ def test_set_profiles_and_gamma_option_use_gamma_min(tmp_path):
     import json
 
     from chatmpc_cli.chat import HELP
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.session import Session, SessionError
     from conftest import chatmpc
 

@@ -138,7 +138,8 @@ def relative(path) -> str:
 
 
 def load_env(name: str):
-    from ..environment import ConfigError, load_environment
+    from ..environment import ConfigError
+    from ..environment_file import load_environment
 
     try:
         return load_environment(name)

@@ -37,7 +37,7 @@ def replay(
     trial runs; each trial is recorded as it ends, so an interrupted replay keeps
     what it finished and --resume carries on.
     """
-    from ..environment import load_environment
+    from ..environment_file import load_environment
     from ..progress import PROGRESS_NAME, fingerprint
 
     updater = check_updater(update, update_constant)
@@ -92,7 +92,8 @@ def _environments(names: List[str]):
 
 def _check_lines(prompts: Path, lines, environments):
     """Every /set and /env line, in every environment, before anything runs; the environments visited."""
-    from ..environment import ConfigError, load_environment
+    from ..environment import ConfigError
+    from ..environment_file import load_environment
     from ..replay import PromptFileError, check_lines
 
     visited = {e.name: e for e in environments}
