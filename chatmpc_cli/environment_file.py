@@ -21,7 +21,8 @@ from .fields import (
     MAX_SPEED, MAX_STEPS, MAX_U, MAX_UPDATE_CONSTANT, MIN_HORIZON, MIN_INPUT_WEIGHT, WEIGHT_RANGE,
     ConfigError, _key, _kind, _Loader, _Validator,
 )
-from .files import NotRegularFile, read_input, reason
+from .files import NotRegularFile, reason
+from .reading import read_input
 from .resources import data_path
 from .theta import gamma_problem
 

@@ -15,8 +15,9 @@ from datetime import datetime
 from pathlib import Path
 from typing import Callable, TypeVar
 
-from .files import NotRegularFile, json_text, read_input, reason, write_atomic
+from .files import NotRegularFile, json_text, reason, write_atomic
 from .history import HistoryEntry, HistoryError, now
+from .reading import read_input
 from .theta import GAMMA_MAX, GAMMA_MIN
 
 T = TypeVar("T")

@@ -3,7 +3,7 @@
 A line of a prompt file is a sentence, or one of the chat's commands that
 change theta (``/set TYPE=VALUE``, ``/env NAME|PATH``, ``/undo``, ``/reset``).
 Any other line starting with ``/`` is refused when the file is read: a slash
-line is never taken for a sentence.  Lines end as ``files.iter_lines`` says.
+line is never taken for a sentence.  Lines end as ``reading.iter_lines`` says.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 
 from .environment import Environment
 from .outcome import labels
-from .files import NotRegularFile, read_input, reason, split_lines
+from .files import NotRegularFile, reason
+from .reading import read_input, split_lines
 from .session import Session, SessionError, Trial
 
 MAX_PROMPT_FILE_BYTES = 16 << 20

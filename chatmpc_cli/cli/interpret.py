@@ -31,7 +31,8 @@ def interpret(
     """
     from rich.table import Table
 
-    from ..files import iter_lines, json_text
+    from ..files import json_text
+    from ..reading import iter_lines
     from ..interpreter import MAX_PROMPT_CHARS, Interpreter, ModelError, PromptError
     from ..terminal import shown
 
