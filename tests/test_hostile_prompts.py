@@ -165,7 +165,7 @@ def _same_replay(a: dict, b: dict) -> None:
 
 @pytest.mark.slow
 def test_an_interrupted_replay_keeps_its_trials_and_resume_carries_on(tmp_path, monkeypatch):
-    from chatmpc_cli.cli import replay as replay_command
+    from chatmpc_cli.cli import replay_run
 
     prompts = tmp_path / "p.txt"
     prompts.write_bytes(_paper_lines(8))
@@ -173,7 +173,7 @@ def test_an_interrupted_replay_keeps_its_trials_and_resume_carries_on(tmp_path, 
     outcome, result = invoke("replay: uninterrupted", *args, "--out", tmp_path / "whole", "--json", tmp_path / "w.json")
     assert outcome == "accepted", explain(outcome, result)
 
-    real, calls = replay_command.trial_runner, []
+    real, calls = replay_run.trial_runner, []
 
     def ctrl_c_at_trial_12(*a):
         calls.append(a)
@@ -181,14 +181,14 @@ def test_an_interrupted_replay_keeps_its_trials_and_resume_carries_on(tmp_path, 
             raise KeyboardInterrupt                     # as Ctrl-C in the middle of the 12th trial
         return real(*a)
 
-    monkeypatch.setattr(replay_command, "trial_runner", ctrl_c_at_trial_12)
+    monkeypatch.setattr(replay_run, "trial_runner", ctrl_c_at_trial_12)
     out, record_path = tmp_path / "cut", tmp_path / "c.json"
     outcome, result = invoke("replay: interrupted", *args, "--out", out, "--json", record_path)
     assert result.exit_code == 130 and "interrupted after 11 finished trials" in result.stderr, explain(outcome, result)
     kept = json.loads(record_path.read_text())
     assert kept["complete"] is False and [len(e["trials"]) for e in kept["environments"]] == [9, 2]
     assert len((out / "replay-progress.jsonl").read_text().splitlines()) == 1 + 11
-    monkeypatch.setattr(replay_command, "trial_runner", real)
+    monkeypatch.setattr(replay_run, "trial_runner", real)
     outcome, result = invoke("replay: again without --resume", *args, "--out", out)
     assert outcome == "error" and "add --resume to carry on" in result.stderr        # the kept trials stay kept
     assert len((out / "replay-progress.jsonl").read_text().splitlines()) == 1 + 11
