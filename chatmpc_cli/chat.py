@@ -20,7 +20,9 @@ from . import outcome
 from . import chat_text
 from .chat_input import CTRL_C, PROMPT, ModelLoader
 from .environment import ConfigError
-from .session import Change, Session, SessionError
+from .changes import SessionError
+from .history import Change
+from .session import Session
 from .terminal import shown
 from .theta import BOUNDS_TEXT
 

@@ -17,7 +17,8 @@ from .environment import Environment
 from .outcome import labels
 from .files import NotRegularFile, reason
 from .reading import read_input, split_lines
-from .session import Session, SessionError, Trial
+from .changes import SessionError
+from .session import Session, Trial
 
 MAX_PROMPT_FILE_BYTES = 16 << 20
 COMMANDS = ("set", "env", "undo", "reset")

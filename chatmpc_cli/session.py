@@ -2,15 +2,14 @@
 
 A :class:`Session` holds the current environment, the parameter theta (one
 barrier rate gamma per obstacle type), the trials run so far in each
-environment, and the history of every change of theta (``history.py``).  A
-prompt goes through the intent extractor f_int (``interpreter``) and the
-session's parameter updater f_up (``interpreter/updater.py``: paper, additive
-or adaptive, whose per-type state the session keeps).  With a profile path the
-history, theta and the updater's state are kept in a JSON profile
-(``profile.py``), rewritten atomically after every change, so a later session
-can resume where this one stopped.  The controllers and the interpreter come
-from ``parts.py``, pictures from ``pictures.py``, outcome feedback from
-``outcome.py``.
+environment, and the history of every change of theta (``history.py``).  The
+changes themselves (a prompt through f_int and f_up, /set, /reset, /undo,
+/env) are ``changes.py``'s; here are opening, running the trials and keeping
+the profile.  With a profile path the history, theta and the updater's state
+are kept in a JSON profile (``profile.py``), rewritten atomically after every
+change, so a later session can resume where this one stopped.  The
+controllers and the interpreter come from ``parts.py``, pictures from
+``pictures.py``, outcome feedback from ``outcome.py``.
 
 Nothing here prints: every method returns what happened, and the terminal
 front end (``chat.py``) or the batch command (``replay``) shows it.
@@ -23,17 +22,16 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
+from .changes import SessionError, ThetaChanges
 from .environment import Environment
-
 from .environment_file import load_environment
 from .files import reason
-from .history import Change, HistoryEntry, now, undone_text
+from .history import HistoryEntry, now
 from .interpreter.updater import DEFAULT_UPDATER, get_updater, state_from_dict, state_to_dict
 from .outcome import of_trials
 from .parts import Parts
 from .pictures import PictureWorker, draw_trials, picture_paths
 from .profile import Profile, open_or_back_up, read_profile, resume_profile, write_profile
-from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 from .trial import Trial
 
 if TYPE_CHECKING:  # the control loop (cvxpy) is imported only when a trial runs
@@ -43,11 +41,7 @@ if TYPE_CHECKING:  # the control loop (cvxpy) is imported only when a trial runs
 Runner = Callable[[Environment, Mapping[str, float], object, str], "Episode"]
 
 
-class SessionError(ValueError):
-    """A request the session cannot carry out; the message says why, in one line."""
-
-
-class Session:
+class Session(ThetaChanges):
     """The personalization loop over one or more environments.
 
     ``theta`` holds a gamma for every obstacle type seen in this session (or
@@ -162,95 +156,6 @@ class Session:
     def load_model(self) -> None:
         """Load the sentence model now (raises the interpreter's ModelError)."""
         self.interpreter().load()
-
-    # ---------------------------------------------------------------- changes
-
-    def _record(self, kind: str, before: Mapping[str, float], *, notes: Sequence[str] = (), state_before=None,
-                **fields) -> Change:
-        from .interpreter.updater import state_to_dict
-
-        state = state_to_dict(state_before) if state_before else None
-        entry = HistoryEntry(
-            index=len(self.history) + 1, kind=kind, environment=self.env.name, gamma_before=dict(before),
-            gamma_after=dict(self.theta), time=now(), updater_state=state, **fields,
-        )
-        self.history.append(entry)
-        self._pending = len(self.history) - 1
-        self._autosave()
-        return Change(entry, tuple(notes))
-
-    def prompt(self, prompt: str, confirm: Callable[[str], bool] | None = None) -> Change:
-        """f_int then f_up: read one sentence and update theta and the updater's state
-        (raises the interpreter's PromptError).
-
-        An unsure reading (its ``question`` set, e.g. "Keep further from the
-        aquarium?") is applied only when ``confirm(question)`` answers yes; on no,
-        or with no ``confirm``, theta stays and the note says why."""
-        intent = self.interpreter().extract(prompt)
-        marker, ask, unapplied = dict(intent.marker), getattr(intent, "question", None), None
-        if ask is not None and (confirm is None or not confirm(ask)):
-            unapplied = f"unsure, and not confirmed ({ask})" if confirm is None else f"answered no to: {ask}"
-            marker = {t: 0 for t in marker}
-        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state)
-        note = "; ".join([intent.note, *notes])
-        if ask is not None:
-            note += f"; not applied: {unapplied}" if unapplied else f"; confirmed: {ask}"
-        before, state_before = dict(self.theta), self.update_state
-        self.theta.update(after)
-        self.update_state = state
-        return self._record("prompt", before, prompt=intent.prompt, marker=marker, note=note,
-                            state_before=state_before)
-
-    def set_gamma(self, name: str, value: float) -> Change:
-        """Set one type's gamma directly (``/set vase=0.3``); the type's case does not matter."""
-        shown = " ".join(str(name).split())
-        t = match_type(shown, self.env.types)
-        if t is None:
-            raise SessionError(
-                f"no obstacle of type '{shown}' in environment {self.env.name}; types are {', '.join(self.env.types)}"
-            )
-        problem = gamma_problem(value)
-        if problem:
-            raise SessionError(f"gamma for {t} {problem}")
-        before, state_before = dict(self.theta), self.update_state
-        self.theta[t] = float(value)
-        self.update_state = {k: v for k, v in state_before.items() if k != t}   # a new start for t's steps
-        return self._record("set", before, note=f"{t} set to {value:g}", state_before=state_before)
-
-    def reset(self) -> Change:
-        """theta back to gamma0 (the start values of every type)."""
-        before, state_before = dict(self.theta), self.update_state
-        self.theta = {t: self.gamma0.get(t, g) for t, g in self.theta.items()}
-        self.update_state = {}
-        return self._record("reset", before, note="θ back to gamma0", state_before=state_before)
-
-    def undo(self) -> Change:
-        """theta back to what it was before the last change still in effect; that
-        history entry is marked ``undone``."""
-        for k in range(len(self.history) - 1, -1, -1):
-            entry = self.history[k]
-            if entry.undoable:
-                break
-        else:
-            raise SessionError("nothing to undo")
-        before, state_before = dict(self.theta), self.update_state
-        for t, g in entry.gamma_before.items():
-            if t in self.theta:
-                self.theta[t] = min(max(g, GAMMA_MIN), GAMMA_MAX)
-        self.update_state = state_from_dict(entry.updater_state, f"history[{k}].updater_state")
-        self.history[k] = entry.marked_undone()
-        return self._record("undo", before, note=undone_text(entry), undoes=entry.index, state_before=state_before)
-
-    def switch(self, name_or_path: str) -> Change:
-        """Go to another environment, keeping theta (raises ConfigError)."""
-        env = self.loader(name_or_path)
-        before = dict(self.theta)
-        self.env = env
-        self._key = self._register(env)
-        added = self._adopt_types(env) if any(t not in self.theta for t in env.types) else ""
-        notes = (added,) if added else ()
-        return self._record("env", before, notes=notes, note=added or f"now in environment {env.name}",
-                            source=env.source)
 
     # ---------------------------------------------------------------- trials
 

@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 
 from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.profile import ProfileError, read_profile
-from chatmpc_cli.session import SessionError, open_session
+from chatmpc_cli.changes import SessionError
+from chatmpc_cli.session import open_session
 from hostile import STABLE, explain, invoke, record
 
 ENV_A = load_environment("A")

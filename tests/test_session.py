@@ -20,7 +20,8 @@ from chatmpc_cli.interpreter import Intent, Interpretation, PromptError, check_p
 from chatmpc_cli.files import write_atomic
 from chatmpc_cli.profile import PROFILE_FORMAT, ProfileError, read_profile
 from chatmpc_cli.replay import PromptFileError, markdown_report, read_prompt_file
-from chatmpc_cli.session import Session, SessionError, open_session
+from chatmpc_cli.changes import SessionError
+from chatmpc_cli.session import Session, open_session
 from conftest import ROOT
 
 KITCHEN = ROOT / "tests" / "data" / "kitchen.yaml"

@@ -292,7 +292,8 @@ def test_set_profiles_and_gamma_option_use_gamma_min(tmp_path):
 
     from chatmpc_cli.chat import HELP
     from chatmpc_cli.environment_file import load_environment
-    from chatmpc_cli.session import Session, SessionError
+    from chatmpc_cli.changes import SessionError
+    from chatmpc_cli.session import Session
     from conftest import chatmpc
 
     env = load_environment("A")
