@@ -290,7 +290,7 @@ def test_the_real_interpreter_reading_keep_away_never_raises_gamma():
 def test_set_profiles_and_gamma_option_use_gamma_min(tmp_path):
     import json
 
-    from chatmpc_cli.chat import HELP
+    from chatmpc_cli.chat_commands import HELP
     from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.changes import SessionError
     from chatmpc_cli.session import Session
