@@ -142,7 +142,7 @@ class OursRunner:
             "inputs": np.asarray(ep.inputs, dtype=float).reshape(-1, 2),
             "step_seconds": np.asarray(seconds, dtype=float),
             "iterations": np.asarray(getattr(ep, "iterations", []), dtype=float),
-            "reported_violations": int(getattr(ep, "barrier_violations", 0)),
+            "reported_softened_steps": ep.softened_steps,
             "reported_goal": bool(ep.reached_goal),
         }
 
@@ -205,7 +205,7 @@ def benchmark_environment(name: str, thetas, rounds: int, reference_only: bool =
                 it = np.concatenate([run["iterations"] for run in runs])
                 m["iterations_median"] = float(np.median(it)) if it.size else None
                 m["iterations_max"] = int(np.max(it)) if it.size else None
-                m["reported_violations"] = first["reported_violations"]
+                m["reported_softened_steps"] = first["reported_softened_steps"]
                 m["reported_goal"] = first["reported_goal"]
             else:
                 m["solver_failures"] = int(first["solver_failures"])

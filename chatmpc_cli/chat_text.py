@@ -57,8 +57,8 @@ def trial_line(env, trial, previous=None) -> str:
     if previous is not None and previous.episode.steps != e.steps:
         parts[0] += f" [dim](was {previous.episode.steps})[/]"
     parts.append("min clearance " + route_change(env, trial, previous))
-    if e.barrier_violations:
-        parts.append(f"[bold red]barrier softened at {e.barrier_violations} steps[/] (no safe input there)")
+    if e.softened_steps:
+        parts.append(f"[bold red]barrier softened at {e.softened_steps} steps[/] (no safe input there)")
     return f"[bold]Trial {trial.number}[/]  " + " · ".join(parts)
 
 

@@ -44,14 +44,21 @@ class Episode:
         return self.clearance.min(axis=0)
 
     @property
-    def barrier_violations(self) -> int:
-        """Steps at which no safe input existed and the barrier had to be softened."""
+    def softened_steps(self) -> int:
+        """Steps at which no safe input existed and the barrier rows were softened
+        (the plan's barrier shortfall above VIOLATION_TOLERANCE)."""
         return int(np.sum(self.violation > VIOLATION_TOLERANCE))
+
+    @property
+    def barrier_violations(self) -> int:
+        """The former name of ``softened_steps``, which is what it counts; a barrier
+        violation proper, h < 0, is ``steps_inside_margin``."""
+        return self.softened_steps
 
     @property
     def steps_inside_margin(self) -> int:
         """States at which the robot is inside some obstacle's margin (h < 0): a barrier violation.
-        A softened step (``barrier_violations``) may still keep outside every margin."""
+        A softened step (``softened_steps``) may still keep outside every margin."""
         return int(np.sum(np.min(self.clearance, axis=1, initial=np.inf) < INSIDE_MARGIN))
 
     @property
@@ -77,7 +84,8 @@ class Episode:
             "obstacle_types": list(self.obstacle_types),
             "clearance": self.clearance.tolist(),
             "min_clearance": self.min_clearance.tolist(),
-            "barrier_violations": self.barrier_violations,
+            "softened_steps": self.softened_steps,
+            "steps_inside_margin": self.steps_inside_margin,
             "max_violation": float(np.max(self.violation, initial=0.0)),
             "iterations": self.iterations.tolist(),
             "converged": self.converged.tolist(),

@@ -225,7 +225,7 @@ def markdown_report(runs: Sequence[tuple], folder: Path, prompt_file: str, start
         lines += [f"## Environment {env.name}", "", f"Source: `{env.source}`", ""]
         head = ["trial", "prompt", "marker", "γ", "steps"]
         head += [f"min clearance {o.type} ({o.position[0]:g}, {o.position[1]:g}) [m]" for o in env.obstacles]
-        head += ["violations"]
+        head += ["softened steps"]
         lines += ["| " + " | ".join(_cell(h) for h in head) + " |", "|" + "---|" * len(head)]
         for t, text in zip(trials, texts):
             marker = ", ".join(f"{k} {v:+d}" if v else f"{k} 0" for k, v in t.marker.items()) if t.marker else "—"
@@ -235,7 +235,7 @@ def markdown_report(runs: Sequence[tuple], folder: Path, prompt_file: str, start
             reached = "" if t.episode.reached_goal else " (goal not reached)"
             row = [str(t.number), text or "—", marker, gamma, f"{t.episode.steps}{reached}"]
             row += [f"{c:.3f}" for c in t.episode.min_clearance]
-            row += [str(t.episode.barrier_violations)]
+            row += [str(t.episode.softened_steps)]
             lines.append("| " + " | ".join(_cell(c) for c in row) + " |")
         lines.append("")
         for kind, path in pictures.items():

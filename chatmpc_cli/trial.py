@@ -41,6 +41,7 @@ class Trial:
                 for o, c in zip(env.obstacles, e.min_clearance)
             ],
             "min_clearance_by_type": {t: round(c, 6) for t, c in e.min_clearance_by_type().items()},
-            "barrier_violations": e.barrier_violations,
+            "softened_steps": e.softened_steps,
+            "steps_inside_margin": e.steps_inside_margin,
             "pictures": dict(self.pictures),
         }

@@ -77,4 +77,4 @@ def test_head_on_approach_with_gamma_one_reports_the_violation():
     assert h[closest] < 1e-3                                   # it comes to the margin
     assert episode.violation[:closest].max() > VIOLATION_TOLERANCE
     careful = run_episode(env, {"vase": 0.4})
-    assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.barrier_violations == 0
+    assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.softened_steps == 0

@@ -42,14 +42,14 @@ def test_run_writes_picture_and_json_record(tmp_path):
     assert "picture: pics/run-A-vase0.2-toy0.4.png" in result.stdout   # relative to where the user is
     data = json.loads(record.read_text())
     for key in ("environment", "gamma", "reached_goal", "steps", "states", "inputs",
-                "min_clearance", "barrier_violations", "step_solve_seconds"):
+                "min_clearance", "softened_steps", "steps_inside_margin", "step_solve_seconds"):
         assert key in data
     assert data["environment"] == "A" and data["gamma"] == {"vase": 0.2, "toy": 0.4}
-    assert data["reached_goal"] is True and data["barrier_violations"] == 0
+    assert data["reached_goal"] is True and data["softened_steps"] == data["steps_inside_margin"] == 0
     assert len(data["states"]) == data["steps"] + 1 and data["states"][0] == [-5.0, -5.0, 0.0, 0.0]
     assert len(data["inputs"]) == len(data["step_solve_seconds"]) == data["steps"]
     assert len(data["min_clearance"]) == 2
-    for word in ("goal reached", "min clearance vase", "barrier violations", "median"):
+    for word in ("goal reached", "min clearance vase", "softened steps", "median"):
         assert word in result.stdout
 
 

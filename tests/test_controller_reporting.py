@@ -59,7 +59,7 @@ def test_a_step_stopped_on_the_cap_returns_the_safest_plan_it_has():
     env = load_environment("B")
     capped = run_episode(env, SQUEEZE, controller=Controller(env, max_iterations=1, newton=False))
     assert capped.unconverged_steps > 0
-    assert capped.barrier_violations == 0
+    assert capped.softened_steps == 0
     assert np.all(capped.min_clearance > 0)
 
 

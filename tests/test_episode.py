@@ -24,7 +24,7 @@ def test_every_paper_trial_reaches_the_goal_without_barrier_violation(paper_runs
     env, runs = paper_runs
     for episode in runs:
         assert episode.reached_goal, (env.name, episode.gamma, episode.steps)
-        assert episode.barrier_violations == 0
+        assert episode.softened_steps == 0
         assert np.all(episode.min_clearance > 0)
 
 

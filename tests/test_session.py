@@ -99,7 +99,7 @@ def test_the_loop_carries_theta_from_prompt_to_trial_and_records_history(env_a, 
     assert first["gamma_before"] == {"vase": 0.4, "toy": 0.4} and first["gamma_after"] == {"vase": 0.2, "toy": 0.4}
     summary = first["trial"]
     assert summary["environment"] == "A" and summary["steps"] == t2.episode.steps
-    assert summary["reached_goal"] is True and summary["barrier_violations"] == 0
+    assert summary["reached_goal"] is True and summary["softened_steps"] == summary["steps_inside_margin"] == 0
     assert [c["type"] for c in summary["min_clearance"]] == ["vase", "toy"]
     assert summary["min_clearance"][0]["position"] == [-1.0, -3.0]
 

@@ -218,8 +218,10 @@ def summary_table(env, episode, title: str = "Episode"):
         nearest = min(obstacles, key=lambda oc: oc[1])
         table.add_row("", f"... and {len(obstacles) - 12} more obstacles; nearest overall "
                           f"{shown(nearest[0].type, 40)} {nearest[1]:.3f} m")
-    v = episode.barrier_violations
-    table.add_row("barrier violations", "[green]0[/]" if v == 0 else f"[red]{v}[/] steps softened")
+    v, inside = episode.softened_steps, episode.steps_inside_margin
+    table.add_row("softened steps", "[green]0[/]" if v == 0 else f"[red]{v}[/] (no safe input there)")
+    if inside:
+        table.add_row("inside a margin", f"[bold red]{inside}[/] states with h < 0")
     if episode.unconverged_steps:
         table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped before the SCP "
                                        "converged (iteration cap or solver failure)[/]")

@@ -150,7 +150,7 @@ def _replay_line(say, step, k: int, total: int, session) -> None:
     goal = "" if e.reached_goal else "  [red]goal not reached[/]"
     say.print(
         f"  Trial {k}/{total}{where} {prompt}: γ {gamma}{same}{note} · {e.steps} steps{goal} · "
-        f"min clearance {clear} · violations {e.barrier_violations}",
+        f"min clearance {clear} · softened steps {e.softened_steps}",
         soft_wrap=True,
     )
     for line in session_lines(session, trial.outcome):
