@@ -79,8 +79,12 @@ def test_a_read_only_folder_keeps_the_old_profile_and_the_next_save_writes_every
 
 
 def test_pictures_that_cannot_be_written_keep_the_trial(tmp_path, monkeypatch):
+    from chatmpc_cli import render, render_clearance
+
     s = Session(ENV_A, out=tmp_path, profile=tmp_path / "profile.json")
-    monkeypatch.setattr("chatmpc_cli.render.save", _full_png)
+    # render_clearance holds render.save by name: a patch of render alone would stay in it for good
+    monkeypatch.setattr(render, "save", _full_png)
+    monkeypatch.setattr(render_clearance, "save", _full_png)
     trial = s.run_trial()
     assert trial.pictures == {} and any("pictures not written" in w for w in s.warnings)
     assert read_profile(tmp_path / "profile.json").history[0].trial["steps"] == trial.episode.steps
