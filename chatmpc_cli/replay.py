@@ -3,7 +3,7 @@
 A line of a prompt file is a sentence, or one of the chat's commands that
 change theta (``/set TYPE=VALUE``, ``/env NAME|PATH``, ``/undo``, ``/reset``).
 Any other line starting with ``/`` is refused when the file is read: a slash
-line is never taken for a sentence.  Lines end as ``files.iter_lines`` says.
+line is never taken for a sentence.  Lines end as ``reading.iter_lines`` says.
 """
 
 from __future__ import annotations
@@ -15,8 +15,10 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 
 from .environment import Environment
 from .outcome import labels
-from .files import NotRegularFile, read_input, reason, split_lines
-from .session import Session, SessionError, Trial
+from .files import NotRegularFile, reason
+from .reading import read_input, split_lines
+from .changes import SessionError
+from .session import Session, Trial
 
 MAX_PROMPT_FILE_BYTES = 16 << 20
 COMMANDS = ("set", "env", "undo", "reset")
@@ -223,7 +225,7 @@ def markdown_report(runs: Sequence[tuple], folder: Path, prompt_file: str, start
         lines += [f"## Environment {env.name}", "", f"Source: `{env.source}`", ""]
         head = ["trial", "prompt", "marker", "γ", "steps"]
         head += [f"min clearance {o.type} ({o.position[0]:g}, {o.position[1]:g}) [m]" for o in env.obstacles]
-        head += ["violations"]
+        head += ["softened steps"]
         lines += ["| " + " | ".join(_cell(h) for h in head) + " |", "|" + "---|" * len(head)]
         for t, text in zip(trials, texts):
             marker = ", ".join(f"{k} {v:+d}" if v else f"{k} 0" for k, v in t.marker.items()) if t.marker else "—"
@@ -233,7 +235,7 @@ def markdown_report(runs: Sequence[tuple], folder: Path, prompt_file: str, start
             reached = "" if t.episode.reached_goal else " (goal not reached)"
             row = [str(t.number), text or "—", marker, gamma, f"{t.episode.steps}{reached}"]
             row += [f"{c:.3f}" for c in t.episode.min_clearance]
-            row += [str(t.episode.barrier_violations)]
+            row += [str(t.episode.softened_steps)]
             lines.append("| " + " | ".join(_cell(c) for c in row) + " |")
         lines.append("")
         for kind, path in pictures.items():

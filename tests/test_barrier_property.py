@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from chatmpc_cli.environment import parse_environment
+from chatmpc_cli.environment_file import parse_environment
 from chatmpc_cli.controller import VIOLATION_TOLERANCE
 from chatmpc_cli.episode import run_episode
 
@@ -77,4 +77,4 @@ def test_head_on_approach_with_gamma_one_reports_the_violation():
     assert h[closest] < 1e-3                                   # it comes to the margin
     assert episode.violation[:closest].max() > VIOLATION_TOLERANCE
     careful = run_episode(env, {"vase": 0.4})
-    assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.barrier_violations == 0
+    assert env.obstacles[0].h(careful.states[:, :2]).min() >= 0 and careful.softened_steps == 0

@@ -42,14 +42,14 @@ def test_run_writes_picture_and_json_record(tmp_path):
     assert "picture: pics/run-A-vase0.2-toy0.4.png" in result.stdout   # relative to where the user is
     data = json.loads(record.read_text())
     for key in ("environment", "gamma", "reached_goal", "steps", "states", "inputs",
-                "min_clearance", "barrier_violations", "step_solve_seconds"):
+                "min_clearance", "softened_steps", "steps_inside_margin", "step_solve_seconds"):
         assert key in data
     assert data["environment"] == "A" and data["gamma"] == {"vase": 0.2, "toy": 0.4}
-    assert data["reached_goal"] is True and data["barrier_violations"] == 0
+    assert data["reached_goal"] is True and data["softened_steps"] == data["steps_inside_margin"] == 0
     assert len(data["states"]) == data["steps"] + 1 and data["states"][0] == [-5.0, -5.0, 0.0, 0.0]
     assert len(data["inputs"]) == len(data["step_solve_seconds"]) == data["steps"]
     assert len(data["min_clearance"]) == 2
-    for word in ("goal reached", "min clearance vase", "barrier violations", "median"):
+    for word in ("goal reached", "min clearance vase", "softened steps", "median"):
         assert word in result.stdout
 
 
@@ -150,7 +150,7 @@ def test_error_goes_through_the_real_entry_point_without_traceback(tmp_path):
 
 def test_runs_with_other_gammas_keep_their_own_pictures_named_by_gamma(tmp_path):
     from chatmpc_cli.drawing import legend_texts
-    from chatmpc_cli.environment import load_environment
+    from chatmpc_cli.environment_file import load_environment
     from chatmpc_cli.episode import run_episode
     from chatmpc_cli.pictures import draw_run, drawing_of
 
@@ -214,7 +214,7 @@ def test_the_fast_imports_leave_every_library_whole():
         """
         import sys
         from chatmpc_cli.lazy import import_plotext
-        from chatmpc_cli.environment import load_environment
+        from chatmpc_cli.environment_file import load_environment
         from chatmpc_cli.episode import run_episode
         episode = run_episode(load_environment("A"))
         assert episode.reached_goal and "cvxpy" not in sys.modules   # the direct path needs no cvxpy

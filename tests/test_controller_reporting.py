@@ -11,7 +11,7 @@ from rich.console import Console
 from chatmpc_cli import subproblem_clarabel
 from chatmpc_cli.cli.common import summary_table
 from chatmpc_cli.controller import Controller
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
 from chatmpc_cli.plant import Plant
 from conftest import PAPER_TRIALS, chatmpc
@@ -59,7 +59,7 @@ def test_a_step_stopped_on_the_cap_returns_the_safest_plan_it_has():
     env = load_environment("B")
     capped = run_episode(env, SQUEEZE, controller=Controller(env, max_iterations=1, newton=False))
     assert capped.unconverged_steps > 0
-    assert capped.barrier_violations == 0
+    assert capped.softened_steps == 0
     assert np.all(capped.min_clearance > 0)
 
 

@@ -13,7 +13,7 @@ import os
 import pytest
 
 from chatmpc_cli import files as files_module
-from chatmpc_cli.environment import load_environment
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.profile import read_profile
 from chatmpc_cli.session import Session
 from hostile import explain, folder_made_read_only, invoke, record
@@ -79,8 +79,12 @@ def test_a_read_only_folder_keeps_the_old_profile_and_the_next_save_writes_every
 
 
 def test_pictures_that_cannot_be_written_keep_the_trial(tmp_path, monkeypatch):
+    from chatmpc_cli import render, render_clearance
+
     s = Session(ENV_A, out=tmp_path, profile=tmp_path / "profile.json")
-    monkeypatch.setattr("chatmpc_cli.render.save", _full_png)
+    # render_clearance holds render.save by name: a patch of render alone would stay in it for good
+    monkeypatch.setattr(render, "save", _full_png)
+    monkeypatch.setattr(render_clearance, "save", _full_png)
     trial = s.run_trial()
     assert trial.pictures == {} and any("pictures not written" in w for w in s.warnings)
     assert read_profile(tmp_path / "profile.json").history[0].trial["steps"] == trial.episode.steps

@@ -14,12 +14,14 @@ from pathlib import Path
 import pytest
 
 from chatmpc_cli import files as files_module
-from chatmpc_cli.environment import ConfigError, load_environment
+from chatmpc_cli.environment import ConfigError
+from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.interpreter import Intent, Interpretation, PromptError, check_prompt, update_theta
 from chatmpc_cli.files import write_atomic
 from chatmpc_cli.profile import PROFILE_FORMAT, ProfileError, read_profile
 from chatmpc_cli.replay import PromptFileError, markdown_report, read_prompt_file
-from chatmpc_cli.session import Session, SessionError, open_session
+from chatmpc_cli.changes import SessionError
+from chatmpc_cli.session import Session, open_session
 from conftest import ROOT
 
 KITCHEN = ROOT / "tests" / "data" / "kitchen.yaml"
@@ -97,7 +99,7 @@ def test_the_loop_carries_theta_from_prompt_to_trial_and_records_history(env_a, 
     assert first["gamma_before"] == {"vase": 0.4, "toy": 0.4} and first["gamma_after"] == {"vase": 0.2, "toy": 0.4}
     summary = first["trial"]
     assert summary["environment"] == "A" and summary["steps"] == t2.episode.steps
-    assert summary["reached_goal"] is True and summary["barrier_violations"] == 0
+    assert summary["reached_goal"] is True and summary["softened_steps"] == summary["steps_inside_margin"] == 0
     assert [c["type"] for c in summary["min_clearance"]] == ["vase", "toy"]
     assert summary["min_clearance"][0]["position"] == [-1.0, -3.0]
 
