@@ -14,7 +14,8 @@ minimum clearance before and after is compared with what was asked:
 
 :func:`judge` gives the labels; :func:`explain` the sentences shown after a
 trial in the chat and in replay, saying plainly what happens next when it went
-wrong.  Nothing here prints.
+wrong; :func:`feedback` what the updater is told of the last trial.  Nothing
+here prints.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
+from .interpreter.updater import Feedback
 from .theta import GAMMA_MAX, GAMMA_MIN
 
 LABELS = ("as asked", "opposite", "no change", "at bound")
@@ -95,11 +97,13 @@ def _next(o: Outcome, updater, state, update_constant) -> str:
         return "Asking again moves γ one more step the same way."
     steps = {o.type: state[o.type]} if state and o.type in state else {}
     after, _, _ = updater.update({o.type: o.gamma_after}, {o.type: o.marker}, {o.type: update_constant[o.type]},
-                                 steps)
+                                 steps, feedback=Feedback({o.type: o.label}))
     g = after[o.type]
     bound = " (its bound)" if g in (GAMMA_MIN, GAMMA_MAX) else ""
     text = f"Asking again moves γ {o.gamma_after:.3g} → {g:.3g}{bound}"
     if updater.name == "adaptive":
+        if o.label == "no change" and any(st.last for t, st in (state or {}).items() if t != o.type):
+            text += ", and the other obstacles' γ half their last step back (they may be what holds it)"
         text += "; if a step goes too far, say so and the next γ lies halfway (in log γ) back"
     return text + "."
 
@@ -117,6 +121,21 @@ def _at_bound(o: Outcome) -> str:
 def labels(outcomes: Mapping[str, Outcome]) -> dict[str, str]:
     """``{type: label}``, the form kept in replay's JSON record."""
     return {t: o.label for t, o in outcomes.items()}
+
+
+def feedback(trials: Sequence, gamma: Mapping[str, float]) -> Feedback:
+    """What the last of ``trials`` (Trial objects of one environment) shows the updater, when
+    it ran at ``gamma``, the current theta (else nothing): the outcome labels of the prompt
+    before it, and the types whose clearance moved by more than TOLERANCE from the trial
+    before while their gamma did not (another type's gamma changed the route)."""
+    if not trials or dict(trials[-1].gamma) != dict(gamma):
+        return Feedback()
+    last, drifted = trials[-1], frozenset()
+    if len(trials) >= 2:
+        before, after = trials[-2].episode.min_clearance_by_type(), last.episode.min_clearance_by_type()
+        drifted = frozenset(t for t, c in after.items() if t in before and t in trials[-2].gamma
+                            and trials[-2].gamma[t] == last.gamma.get(t) and abs(c - before[t]) > TOLERANCE)
+    return Feedback(labels(last.outcome), drifted)
 
 
 def of_trials(marker: Mapping[str, int] | None, previous, trial, types: Sequence[str]) -> dict[str, Outcome]:

@@ -27,7 +27,7 @@ from .environment import Environment, load_environment
 from .files import reason
 from .history import Change, HistoryEntry, now, undone_text
 from .interpreter.updater import DEFAULT_UPDATER, get_updater, state_from_dict, state_to_dict
-from .outcome import of_trials
+from .outcome import feedback, of_trials
 from .parts import Parts
 from .pictures import PictureWorker, draw_trials, picture_paths
 from .profile import Profile, open_or_back_up, read_profile, resume_profile, write_profile
@@ -189,7 +189,8 @@ class Session:
         if ask is not None and (confirm is None or not confirm(ask)):
             unapplied = f"unsure, and not confirmed ({ask})" if confirm is None else f"answered no to: {ask}"
             marker = {t: 0 for t in marker}
-        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state)
+        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state,
+                                                  feedback=feedback(self.current_trials, self.gamma))
         note = "; ".join([intent.note, *notes])
         if ask is not None:
             note += f"; not applied: {unapplied}" if unapplied else f"; confirmed: {ask}"

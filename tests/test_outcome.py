@@ -115,3 +115,25 @@ def test_replay_records_the_outcome_of_every_prompt(tmp_path):
     trials = json.loads((tmp_path / "r.json").read_text())["environments"][0]["trials"]
     assert [t["outcome"] for t in trials] == [None, {"vase": "as asked"}, {"toy": "as asked"}]
     assert "vase: clearance 0.915 → 1.265 m, further away as asked." in result.stdout
+
+
+def test_feedback_gives_the_updater_the_labels_and_the_types_another_type_moved():
+    """Between two trials only the vase's gamma changed: the toy's clearance moved with it
+    (drifted), the lamp's moved by less than TOLERANCE; a theta the last trial did not run
+    at gets no feedback."""
+    from types import SimpleNamespace
+
+    from chatmpc_cli.interpreter import Feedback
+    from chatmpc_cli.outcome import TOLERANCE, feedback
+
+    def trial(gamma, clearance, outcome=None):
+        episode = SimpleNamespace(min_clearance_by_type=lambda: dict(clearance))
+        return SimpleNamespace(gamma=dict(gamma), episode=episode, outcome=outcome or {})
+
+    before = trial({"vase": 0.4, "toy": 0.4, "lamp": 0.4}, {"vase": 0.3, "toy": 0.9, "lamp": 0.5})
+    vase = judge({"vase": -1}, {"vase": 0.4}, {"vase": 0.2}, {"vase": 0.3}, {"vase": 0.6})
+    after = trial({"vase": 0.2, "toy": 0.4, "lamp": 0.4}, {"vase": 0.6, "toy": 0.7, "lamp": 0.5 + TOLERANCE / 2},
+                  vase)
+    assert feedback([before, after], after.gamma) == Feedback({"vase": "as asked"}, frozenset({"toy"}))
+    assert feedback([after], after.gamma) == Feedback({"vase": "as asked"}, frozenset())
+    assert feedback([before, after], {**after.gamma, "toy": 0.8}) == Feedback()

@@ -95,10 +95,12 @@ def test_multiplicative_steps_undo_each_other_inside_the_bounds(g, d):
 
 # ------------------------------------------------------------------ the updaters by name
 
-from chatmpc_cli.interpreter import AdaptiveStep, get_updater  # noqa: E402
+from chatmpc_cli.interpreter import AdaptiveStep, Feedback, get_updater  # noqa: E402
 from chatmpc_cli.interpreter.updater import UPDATER_NAMES, state_from_dict, state_to_dict  # noqa: E402
 from chatmpc_cli.theta import BOUNDS_TEXT, GAMMA_MAX, GAMMA_MIN  # noqa: E402
 
+D2 = {"t": 2.0, "u": 2.0}
+SIDE_ = st.none() | st.floats(min_value=0.001, max_value=1.0)
 PAPER_MARKERS = [{"vase": -1, "toy": 0}, {"vase": 0, "toy": +1}]     # prompts/paper.txt, as read
 
 
@@ -183,6 +185,66 @@ def test_adaptive_drops_a_bracket_side_a_marker_contradicts_or_a_collapsed_brack
     theta, state, _ = adaptive.update({"t": 0.305}, {"t": +1}, {"t": 2.0},
                                       {"t": AdaptiveStep(+1, 0.1, 3, 0.3, 0.31)})
     assert theta["t"] == pytest.approx(0.61) and (state["t"].low, state["t"].high) == (0.305, None)
+
+
+def test_adaptive_no_change_asked_again_drops_the_brackets_far_side():
+    """Bisecting [0.2, 0.4] went to 0.283 and the clearance did not move: "closer" again
+    means the flat step reaches past 0.4 as well (a side set on another route), so the
+    paper's step follows; without that outcome the bisection goes on to 0.336."""
+    adaptive, state = get_updater("adaptive"), {"t": AdaptiveStep(+1, 0.5, 1, 0.2, 0.4)}
+    theta, new, _ = adaptive.update({"t": 0.283}, {"t": +1}, {"t": 2.0}, state, feedback=Feedback({"t": "no change"}))
+    assert theta["t"] == pytest.approx(0.566) and (new["t"].low, new["t"].high) == (0.283, None)
+    theta, new, _ = adaptive.update({"t": 0.283}, {"t": +1}, {"t": 2.0}, state)
+    assert theta["t"] == pytest.approx(math.sqrt(0.283 * 0.4)) and (new["t"].low, new["t"].high) == (0.283, 0.4)
+    # asked the other way after no change: the bracket holds, a bisection as before
+    theta, _, _ = adaptive.update({"t": 0.283}, {"t": -1}, {"t": 2.0}, state, feedback=Feedback({"t": "no change"}))
+    assert theta["t"] == pytest.approx(math.sqrt(0.2 * 0.283))
+
+
+def test_adaptive_drops_the_bracket_of_a_type_whose_clearance_another_type_moved():
+    state = {"t": AdaptiveStep(-1, 0.5, 1, 0.1, 0.2), "u": AdaptiveStep(-1, 1.0, 1, None, 0.4)}
+    theta, new, _ = get_updater("adaptive").update({"t": 0.141, "u": 0.2}, {"t": -1, "u": 0}, D2, state,
+                                                   feedback=Feedback({}, frozenset({"t"})))
+    assert theta == pytest.approx({"t": 0.0705, "u": 0.2}) and (new["t"].low, new["t"].high) == (None, 0.141)
+    theta, _, _ = get_updater("adaptive").update({"t": 0.141, "u": 0.2}, {"t": -1, "u": 0}, D2, state)
+    assert theta["t"] == pytest.approx(math.sqrt(0.1 * 0.141))
+
+
+@pytest.mark.parametrize("label", ["no change", "at bound"])
+def test_adaptive_asked_again_after_no_effect_moves_the_others_half_their_last_step_back(label):
+    """The toy's clearance did not move; "closer to the toy" again: the bike, lowered last
+    by a whole step (0.1 -> 0.05), goes half of it back, and the vase, never moved, stays."""
+    theta0 = {"toy": 0.8, "bike": 0.05, "vase": 0.4}
+    state = {"toy": AdaptiveStep(+1, 1.0, 1, 0.4, None), "bike": AdaptiveStep(-1, 1.0, 3, None, 0.1)}
+    d = {t: 2.0 for t in theta0}
+    theta, new, notes = get_updater("adaptive").update(theta0, {"toy": +1}, d, state, feedback=Feedback({"toy": label}))
+    assert theta == pytest.approx({"toy": 1.0, "bike": 0.05 * 2**0.5, "vase": 0.4})
+    assert new["bike"] == state["bike"] and any("bike" in n and "half its last step back" in n for n in notes)
+    # no retreat without that outcome, for two types asked at once, or for the other way round
+    for marker, fb, bike in (({"toy": +1}, None, 0.05), ({"toy": +1, "bike": -1}, Feedback({"toy": label}), 0.025),
+                             ({"toy": -1}, Feedback({"toy": label}), 0.05)):
+        theta, _, _ = get_updater("adaptive").update(theta0, marker, d, state, feedback=fb)
+        assert theta["vase"] == 0.4 and theta["bike"] == pytest.approx(bike)
+    assert get_updater("paper").update(theta0, {"toy": +1}, d, state, feedback=Feedback({"toy": label})).theta == \
+        pytest.approx({"toy": 1.0, "bike": 0.05, "vase": 0.4})
+
+
+@given(st.floats(min_value=0.001, max_value=1.0), st.sampled_from([-1, 1]), st.floats(min_value=1.01, max_value=4.0),
+       st.integers(-1, 1), st.floats(min_value=1 / 64, max_value=1.0), SIDE_, SIDE_,
+       st.sampled_from([None, "as asked", "opposite", "no change", "at bound"]), st.booleans(),
+       st.floats(min_value=0.001, max_value=1.0), st.integers(-1, 1))
+def test_adaptive_with_feedback_never_moves_gamma_against_its_marker(gamma, s, d, last, exponent, low, high, label,
+                                                                    drifted, other, other_last):
+    state = {"t": AdaptiveStep(last, exponent, 1, low, high), "u": AdaptiveStep(other_last, exponent, 1)}
+    fb = Feedback({"t": label} if label else {}, frozenset({"t"}) if drifted else frozenset())
+    theta, _, _ = get_updater("adaptive").update({"t": gamma, "u": other}, {"t": s}, {"t": d, "u": d}, state,
+                                                 feedback=fb)
+    assert theta["t"] <= gamma if s < 0 else theta["t"] >= gamma
+    if GAMMA_MIN <= gamma:
+        assert GAMMA_MIN <= theta["t"] <= GAMMA_MAX
+    if GAMMA_MIN <= other:
+        assert GAMMA_MIN <= theta["u"] <= GAMMA_MAX
+    assert theta["u"] == other or (label in ("no change", "at bound") and last == s and other_last)
 
 
 def test_adaptive_keeps_one_state_per_type():

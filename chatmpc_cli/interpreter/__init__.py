@@ -69,8 +69,8 @@ _WHERE = {
                     ".reading"),
     **dict.fromkeys(("MAX_PROMPT_CHARS", "PLACEHOLDER", "PromptError", "check_prompt", "correct_spelling",
                      "strip_negation"), ".text"),
-    **dict.fromkeys(("DEFAULT_UPDATER", "MODES", "UPDATER_NAMES", "AdaptiveStep", "Update", "Updater", "get_updater",
-                     "update_theta"), ".updater"),
+    **dict.fromkeys(("DEFAULT_UPDATER", "MODES", "UPDATER_NAMES", "AdaptiveStep", "Feedback", "Update", "Updater",
+                     "get_updater", "update_theta"), ".updater"),
 }
 
 __all__ = list(_WHERE)

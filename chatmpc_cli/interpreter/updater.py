@@ -22,15 +22,24 @@ Three rules, each an :class:`Updater` with a name (``get_updater(name)``):
     another type's gamma changed the route, or a slip set that side).  A type
     asked about once gets the paper's step d, so ``prompts/paper.txt`` gives
     the paper's theta sequence.  The per-type state is an :class:`AdaptiveStep`.
+    What the last trial showed (a :class:`Feedback`) refines this: the bracket of
+    a type whose clearance moved while its gamma did not is dropped (it was
+    measured on another route); a bisection step that changed nothing, asked
+    again the same way, drops the bracket's far side (the flat step reaches
+    past it); and a request for one type whose last step changed nothing (or
+    stopped at a bound), asked again, also moves every other type the rule has
+    moved half its last step back (``RETREAT``): their gammas shape the route
+    that holds this clearance.
 
 Every rule keeps gamma within [gamma_min, gamma_max] (theta.py), and none
-ever moves a gamma against its marker, wherever the gamma starts.
+ever moves a gamma against its marker, wherever the gamma starts; a type the
+marker leaves at 0 moves only in adaptive's retreat.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any, Mapping, NamedTuple
 
 from ..theta import GAMMA_MAX, GAMMA_MIN
@@ -38,6 +47,8 @@ from ..theta import GAMMA_MAX, GAMMA_MIN
 MODES = ("multiplicative", "additive")
 ADDITIVE_STEP = 0.1
 COLLAPSED = 1.0 / 8      # a bracket narrower than d ** COLLAPSED is given up
+RETREAT = 0.5            # the others go back this fraction of their last step (adaptive)
+NO_EFFECT = ("no change", "at bound")     # outcomes (outcome.py) of a step that moved no clearance
 
 
 def update_theta(
@@ -104,16 +115,22 @@ class AdaptiveStep:
     low: float | None = None       # gamma where +1 was asked: the wish lies above
     high: float | None = None      # gamma where -1 was asked: the wish lies below
 
-    def step(self, gamma: float, s: int, d: float) -> tuple[float, "AdaptiveStep"]:
+    def step(self, gamma: float, s: int, d: float, outcome: str | None = None) -> tuple[float, "AdaptiveStep"]:
         """The proposed gamma (before the bounds) once marker ``s`` (non-zero) is asked at
-        ``gamma``, and the new state."""
-        low, high = (gamma, self.high) if s > 0 else (self.low, gamma)
+        ``gamma``, and the new state; ``outcome`` is the label of this type's last step."""
+        low, high = self.low, self.high
+        if outcome == "no change" and self.last == s and low is not None and high is not None:
+            low, high = (low, None) if s > 0 else (None, high)    # the flat step reaches past the far side
+        low, high = (gamma, high) if s > 0 else (low, gamma)
         if low is not None and high is not None and high / low < d ** COLLAPSED:
             low, high = (low, None) if s > 0 else (None, high)    # contradicted or collapsed: the wish moved
         proposed = math.sqrt(low * high) if low is not None and high is not None else gamma * d ** s
         run = self.run + 1 if self.last == s else 1
         exponent = abs(math.log(proposed / gamma) / math.log(d))
         return proposed, AdaptiveStep(s, exponent, run, low, high)
+
+    def unbracketed(self) -> "AdaptiveStep":
+        return replace(self, low=None, high=None)
 
     def to_dict(self) -> dict:
         """The state as JSON; an unknown side of the bracket is left out."""
@@ -143,6 +160,15 @@ class AdaptiveStep:
 UpdateState = Mapping[str, AdaptiveStep]
 
 
+class Feedback(NamedTuple):
+    """What the trial after the last prompt showed (``outcome.feedback``): the outcome label
+    of each type that prompt asked about, and the types whose clearance moved while their
+    gamma did not."""
+
+    outcome: Mapping[str, str] | None = None
+    drifted: frozenset = frozenset()
+
+
 class Update(NamedTuple):
     """What f_up returns: the new theta, the updater's new state, and remarks on bounds."""
 
@@ -167,7 +193,7 @@ class Updater:
 
     def update(self, theta: Mapping[str, float], marker: Mapping[str, int], update_constant: Mapping[str, float],
                state: UpdateState | None = None, gamma_min: float = GAMMA_MIN,
-               gamma_max: float = GAMMA_MAX) -> Update:
+               gamma_max: float = GAMMA_MAX, feedback: Feedback | None = None) -> Update:
         new, notes = update_theta(theta, marker, update_constant, self.mode, gamma_min, gamma_max)
         return Update(new, dict(state or {}), notes)
 
@@ -193,8 +219,11 @@ class AdaptiveUpdater(Updater):
     name = "adaptive"
     summary = "θ ← pow(d, e ⊙ s) ⊙ θ until a type is bracketed, then the bracket's log-midpoint"
 
-    def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX):
-        state = dict(state or {})
+    def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX,
+               feedback=None):
+        feedback = feedback or Feedback()
+        outcome = dict(feedback.outcome or {})
+        state = {t: st.unbracketed() if t in feedback.drifted else st for t, st in (state or {}).items()}
         unknown = [t for t in marker if t not in theta]
         if unknown:
             raise ValueError(f"the marker names {unknown[0]!r}, which has no gamma")
@@ -207,11 +236,35 @@ class AdaptiveUpdater(Updater):
                 raise ValueError(f"marker entry for {t!r} must be -1, 0 or +1; got {marker.get(t)!r}")
             d, gamma = float(update_constant[t]), float(theta[t])
             check_constant(t, d)
-            proposed, new_state[t] = state.get(t, AdaptiveStep()).step(gamma, s, d)
+            proposed, new_state[t] = state.get(t, AdaptiveStep()).step(gamma, s, d, outcome.get(t))
             steps[t] = (proposed / gamma) ** s
         new, notes = update_theta(theta, marker, {**dict(update_constant), **steps}, "multiplicative",
                                   gamma_min, gamma_max)
-        return Update(new, new_state, notes)
+        back, more = retreat(theta, marker, update_constant, state, outcome, gamma_min, gamma_max)
+        return Update({**new, **back}, new_state, notes + more)
+
+
+def retreat(theta, marker, update_constant, state: UpdateState, outcome: Mapping[str, str],
+            gamma_min: float = GAMMA_MIN, gamma_max: float = GAMMA_MAX) -> tuple[dict[str, float], list[str]]:
+    """When one type is asked about again the same way after a step that moved no clearance,
+    the other types the rule has moved go ``RETREAT`` of their last step back (within the
+    bounds); the new gammas of those types and a note for each."""
+    asked = [t for t in theta if int(marker.get(t, 0))]
+    if len(asked) != 1:
+        return {}, []
+    t, s = asked[0], int(marker[asked[0]])
+    if outcome.get(t) not in NO_EFFECT or t not in state or state[t].last != s:
+        return {}, []
+    back, notes = {}, []
+    for u, st in state.items():
+        if u == t or u not in theta or not st.last:
+            continue
+        gamma = float(theta[u])
+        back[u] = min(max(gamma * float(update_constant[u]) ** (-st.last * st.exponent * RETREAT), gamma_min),
+                      gamma_max)
+        notes.append(f"{u}: gamma {gamma:.4g} -> {back[u]:.4g}, half its last step back, since the {t}'s "
+                     f"gamma moved no clearance")
+    return back, notes
 
 
 UPDATERS: dict[str, Updater] = {u.name: u for u in (PaperUpdater(), AdditiveUpdater(), AdaptiveUpdater())}
