@@ -17,6 +17,7 @@ from typing import Callable, Mapping, Sequence
 
 from .history import Change, HistoryEntry, now, undone_text
 from .interpreter.updater import state_from_dict, state_to_dict
+from .outcome import feedback
 from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
 
 
@@ -51,7 +52,8 @@ class ThetaChanges:
         if ask is not None and (confirm is None or not confirm(ask)):
             unapplied = f"unsure, and not confirmed ({ask})" if confirm is None else f"answered no to: {ask}"
             marker = {t: 0 for t in marker}
-        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state)
+        after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state,
+                                                  feedback=feedback(self.current_trials, self.gamma))
         note = "; ".join([intent.note, *notes])
         if ask is not None:
             note += f"; not applied: {unapplied}" if unapplied else f"; confirmed: {ask}"

@@ -22,15 +22,21 @@ Three rules, each an :class:`Updater` with a name (``get_updater(name)``):
     another type's gamma changed the route, or a slip set that side).  A type
     asked about once gets the paper's step d, so ``prompts/paper.txt`` gives
     the paper's theta sequence.  The per-type state is an :class:`AdaptiveStep`.
+    What the last trial showed (a :class:`Feedback`) refines this: the bracket of
+    a type whose clearance moved while its gamma did not is dropped (it was
+    measured on another route); a bisection step that changed nothing, asked
+    again the same way, drops the bracket's far side (the flat step reaches
+    past it).  Only the types a prompt asks about move.
 
 Every rule keeps gamma within [gamma_min, gamma_max] (theta.py), and none
-ever moves a gamma against its marker, wherever the gamma starts.
+ever moves a gamma against its marker, wherever the gamma starts, nor a gamma
+the marker leaves at 0.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any, Mapping, NamedTuple
 
 from ..theta import GAMMA_MAX, GAMMA_MIN
@@ -104,16 +110,22 @@ class AdaptiveStep:
     low: float | None = None       # gamma where +1 was asked: the wish lies above
     high: float | None = None      # gamma where -1 was asked: the wish lies below
 
-    def step(self, gamma: float, s: int, d: float) -> tuple[float, "AdaptiveStep"]:
+    def step(self, gamma: float, s: int, d: float, outcome: str | None = None) -> tuple[float, "AdaptiveStep"]:
         """The proposed gamma (before the bounds) once marker ``s`` (non-zero) is asked at
-        ``gamma``, and the new state."""
-        low, high = (gamma, self.high) if s > 0 else (self.low, gamma)
+        ``gamma``, and the new state; ``outcome`` is the label of this type's last step."""
+        low, high = self.low, self.high
+        if outcome == "no change" and self.last == s and low is not None and high is not None:
+            low, high = (low, None) if s > 0 else (None, high)    # the flat step reaches past the far side
+        low, high = (gamma, high) if s > 0 else (low, gamma)
         if low is not None and high is not None and high / low < d ** COLLAPSED:
             low, high = (low, None) if s > 0 else (None, high)    # contradicted or collapsed: the wish moved
         proposed = math.sqrt(low * high) if low is not None and high is not None else gamma * d ** s
         run = self.run + 1 if self.last == s else 1
         exponent = abs(math.log(proposed / gamma) / math.log(d))
         return proposed, AdaptiveStep(s, exponent, run, low, high)
+
+    def unbracketed(self) -> "AdaptiveStep":
+        return replace(self, low=None, high=None)
 
     def to_dict(self) -> dict:
         """The state as JSON; an unknown side of the bracket is left out."""
@@ -143,6 +155,15 @@ class AdaptiveStep:
 UpdateState = Mapping[str, AdaptiveStep]
 
 
+class Feedback(NamedTuple):
+    """What the trial after the last prompt showed (``outcome.feedback``): the outcome label
+    of each type that prompt asked about, and the types whose clearance moved while their
+    gamma did not."""
+
+    outcome: Mapping[str, str] | None = None
+    drifted: frozenset = frozenset()
+
+
 class Update(NamedTuple):
     """What f_up returns: the new theta, the updater's new state, and remarks on bounds."""
 
@@ -167,7 +188,7 @@ class Updater:
 
     def update(self, theta: Mapping[str, float], marker: Mapping[str, int], update_constant: Mapping[str, float],
                state: UpdateState | None = None, gamma_min: float = GAMMA_MIN,
-               gamma_max: float = GAMMA_MAX) -> Update:
+               gamma_max: float = GAMMA_MAX, feedback: Feedback | None = None) -> Update:
         new, notes = update_theta(theta, marker, update_constant, self.mode, gamma_min, gamma_max)
         return Update(new, dict(state or {}), notes)
 
@@ -193,8 +214,11 @@ class AdaptiveUpdater(Updater):
     name = "adaptive"
     summary = "θ ← pow(d, e ⊙ s) ⊙ θ until a type is bracketed, then the bracket's log-midpoint"
 
-    def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX):
-        state = dict(state or {})
+    def update(self, theta, marker, update_constant, state=None, gamma_min=GAMMA_MIN, gamma_max=GAMMA_MAX,
+               feedback=None):
+        feedback = feedback or Feedback()
+        outcome = dict(feedback.outcome or {})
+        state = {t: st.unbracketed() if t in feedback.drifted else st for t, st in (state or {}).items()}
         unknown = [t for t in marker if t not in theta]
         if unknown:
             raise ValueError(f"the marker names {unknown[0]!r}, which has no gamma")
@@ -207,7 +231,7 @@ class AdaptiveUpdater(Updater):
                 raise ValueError(f"marker entry for {t!r} must be -1, 0 or +1; got {marker.get(t)!r}")
             d, gamma = float(update_constant[t]), float(theta[t])
             check_constant(t, d)
-            proposed, new_state[t] = state.get(t, AdaptiveStep()).step(gamma, s, d)
+            proposed, new_state[t] = state.get(t, AdaptiveStep()).step(gamma, s, d, outcome.get(t))
             steps[t] = (proposed / gamma) ** s
         new, notes = update_theta(theta, marker, {**dict(update_constant), **steps}, "multiplicative",
                                   gamma_min, gamma_max)
