@@ -322,7 +322,8 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv", "test3": INTENTS / "heldout3" / "test3.tsv",
-        "test4": INTENTS / "heldout4" / "test4.tsv"}
+        "test4": INTENTS / "heldout4" / "test4.tsv", "test5": INTENTS / "heldout5" / "test5.tsv",
+        "test6": INTENTS / "heldout6" / "test6.tsv", "test7": INTENTS / "heldout7" / "test7.tsv"}
 
 
 def read_set(name):
@@ -341,7 +342,9 @@ def read_set(name):
 # 97 %, none reversed, at most 5 % asked. Each set guards what python benchmarks/interpreter.py measured
 # on it. Each test set was held out until its first measurement, and the target was not met there:
 # test3 96.0 %, 3 reversed, 1.8 % asked; test4 (written after test3 was read) 93.3 %, 6 reversed, 2.5 %
-# asked. All have been seen since, so meeting the target on them proves nothing; a new held-out set will.
+# asked; test5 91.9 %, 9, 2.7 %; test6 94.2 %, 3, 3.5 % (and 96.5 %, 3, 3.5 % after test5's fixes, unread);
+# test7 (after test5 and test6 were read) 94.2 %, 6, 3.5 %. All have been seen since, so meeting the target
+# on them proves nothing; a new held-out set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
@@ -349,7 +352,10 @@ def read_set(name):
     ("test", 0.965, 2, 0.05),         # measured 97.6 %, 1, 2.0 %
     ("test2", 0.965, 3, 0.05),        # measured 97.8 %, 2, 2.2 %
     ("test3", 0.965, 2, 0.05),        # measured 97.5 %, 1, 1.2 %
-    ("test4", 0.965, 1, 0.05),        # measured 97.9 %, 0, 3.3 %
+    ("test4", 0.965, 1, 0.05),        # measured 97.9 %, 0, 2.9 %
+    ("test5", 0.97, 2, 0.05),         # measured 98.5 %, 1, 1.9 %
+    ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 2.7 %
+    ("test7", 0.955, 3, 0.05),        # measured 96.9 %, 2, 2.7 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)
