@@ -22,7 +22,7 @@ from .fields import (
     ConfigError, _key, _kind, _Loader, _Validator,
 )
 from .files import NotRegularFile, reason
-from .reading import read_input
+from .inputs import read_input
 from .resources import data_path
 from .theta import gamma_problem
 

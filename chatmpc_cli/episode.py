@@ -50,12 +50,6 @@ class Episode:
         return int(np.sum(self.violation > VIOLATION_TOLERANCE))
 
     @property
-    def barrier_violations(self) -> int:
-        """The former name of ``softened_steps``, which is what it counts; a barrier
-        violation proper, h < 0, is ``steps_inside_margin``."""
-        return self.softened_steps
-
-    @property
     def steps_inside_margin(self) -> int:
         """States at which the robot is inside some obstacle's margin (h < 0): a barrier violation.
         A softened step (``softened_steps``) may still keep outside every margin."""

@@ -17,7 +17,7 @@ from typing import Callable, TypeVar
 
 from .files import NotRegularFile, json_text, reason, write_atomic
 from .history import HistoryEntry, HistoryError, now
-from .reading import read_input
+from .inputs import read_input
 from .theta import GAMMA_MAX, GAMMA_MIN
 
 T = TypeVar("T")

@@ -16,7 +16,7 @@ from typing import Callable, Mapping, NamedTuple, Sequence
 from .environment import Environment
 from .outcome import labels
 from .files import NotRegularFile, reason
-from .reading import read_input, split_lines
+from .inputs import read_input, split_lines
 from .changes import SessionError
 from .session import Session, Trial
 

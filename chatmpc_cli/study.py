@@ -14,7 +14,7 @@ which gives the sentence's true marker), the updater, and the next trial.
 index and its environment: seeds come from ``SeedSequence(seed, spawn_key)``
 with the user's index, so the same seed gives the same study however many
 workers run it (``study_dask.py``).  :func:`summarize` turns user records
-into the summary rows; ``study_report.py`` writes the report and the plots.
+into the summary rows; ``study_report.py`` writes the report, ``study_plots.py`` the plots.
 Nothing here prints.
 """
 
@@ -87,7 +87,7 @@ class Episodes:
     def probe(self, env: Environment):
         def run(gamma):
             e = self.run(env, gamma)
-            return e.min_clearance_by_type(), bool(e.reached_goal), e.barrier_violations
+            return e.min_clearance_by_type(), bool(e.reached_goal), e.softened_steps
         return run
 
 
@@ -218,7 +218,7 @@ def _trial_record(trial, user: SimulatedUser, said, read, asked: str | None = No
         "clearance": {t: round(c, 6) for t, c in clearance.items()},
         "reached_goal": bool(e.reached_goal),
         "violations": e.steps_inside_margin,      # a barrier violation: inside a margin (h < 0)
-        "softened": e.barrier_violations,         # softened, counted apart: it may stay outside every margin
+        "softened": e.softened_steps,         # softened, counted apart: it may stay outside every margin
         "outcome": labels(trial.outcome),
         "satisfied": user.satisfied(clearance, bool(e.reached_goal)),
     }

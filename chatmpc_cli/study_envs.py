@@ -66,7 +66,7 @@ def _apart(obstacles: Sequence[Obstacle], start: np.ndarray) -> bool:
 def feasible(env: Environment, episodes: "Episodes") -> bool:
     """Does the robot reach the goal without softening the barrier at gamma0?"""
     episode = episodes.run(env, env.gamma0)
-    return bool(episode.reached_goal) and episode.barrier_violations == 0
+    return bool(episode.reached_goal) and episode.softened_steps == 0
 
 
 def study_environments(named: Sequence[Environment], count: int, seed: int, episodes: "Episodes",

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from chatmpc_cli.reading import iter_lines, split_lines
+from chatmpc_cli.inputs import iter_lines, split_lines
 from chatmpc_cli.replay import COMMANDS, PromptFileError, read_prompt_file
 from hostile import STABLE, explain, invoke, record
 

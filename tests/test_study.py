@@ -54,7 +54,7 @@ def test_a_drawn_user_is_satisfied_at_its_hidden_theta(parts):
     for i in range(6):
         user = draw_user(i, env.name, env.types, env.gamma0, episodes.probe(env), seeds(0, 2, i))
         e = episodes.run(env, user.theta_star)
-        assert e.reached_goal and e.barrier_violations == 0
+        assert e.reached_goal and e.softened_steps == 0
         assert user.satisfied(e.min_clearance_by_type())
         for t, band in user.bands.items():
             if band is None:
@@ -131,7 +131,7 @@ def test_softened_steps_outside_every_margin_are_no_barrier_violation(parts, tmp
     (tmp_path / "random-048.yaml").write_text(RANDOM_048)
     env = load_environment(str(tmp_path / "random-048.yaml"))
     e = Episodes(parts).run(env, {"lamp": 0.2, "chair": 0.4})
-    assert e.barrier_violations > 0 and e.steps_inside_margin == 0 and e.clearance.min() > -1e-6
+    assert e.softened_steps > 0 and e.steps_inside_margin == 0 and e.clearance.min() > -1e-6
     inside = replace(e, clearance=e.clearance - 0.2)            # the same run 0.2 m closer: inside
     assert inside.steps_inside_margin == int(np.sum(e.clearance.min(axis=1) < 0.2))
 
@@ -150,7 +150,7 @@ def test_random_environments_are_seeded_and_start_and_goal_are_clear(parts):
     assert [e.name for e in envs] == ["A", "random-000", "random-001", "random-002"]
     for e in envs[1:]:
         episode = Episodes(parts).run(e, e.gamma0)
-        assert episode.reached_goal and episode.barrier_violations == 0
+        assert episode.reached_goal and episode.softened_steps == 0
 
 
 # ------------------------------------------------------------------ the loop

@@ -32,7 +32,7 @@ def interpret(
     from rich.table import Table
 
     from ..files import json_text
-    from ..reading import iter_lines
+    from ..inputs import iter_lines
     from ..interpreter import MAX_PROMPT_CHARS, Interpreter, ModelError, PromptError
     from ..terminal import shown
 
