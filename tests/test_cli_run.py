@@ -191,6 +191,16 @@ def test_a_run_that_misses_the_goal_says_so_in_red_and_fails_only_when_strict(tm
     assert reached.returncode == 0 and "goal not reached" not in reached.stderr
 
 
+def test_a_run_that_enters_a_margin_says_so_and_fails_when_strict(tmp_path):
+    """At γ_vase = 0.8 and γ_toy = 0.0738 no safe input exists for two states of A: the robot
+    is inside the vase's margin there (h < 0), which the run says, and --strict fails on."""
+    args = ("run", "--env", "A", "--gamma", "vase=0.8", "--gamma", "toy=0.07384130729697497", "--out", tmp_path)
+    relaxed = chatmpc(*args, cwd=tmp_path)
+    assert relaxed.returncode == 0 and "inside a margin at 2 states" in relaxed.stderr, relaxed.stderr
+    strict = chatmpc(*args, "--strict", cwd=tmp_path)
+    assert strict.returncode == 1 and "inside a margin" in strict.stderr and "Traceback" not in strict.stderr
+
+
 @pytest.mark.parametrize("command", [[], ["run"], ["chat"], ["replay"], ["interpret"]])
 def test_help_shows_no_type_placeholders_and_one_spelling_of_theta(command):
     result, output = invoke(*command, "--help")

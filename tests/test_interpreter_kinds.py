@@ -47,6 +47,21 @@ def marker(paper, types, prompt):
     (("shopping cart", "shopper"), "You can go closer to the shoping cart.", (+1, 0)),    # the longest match
     (("dj booth", "bride"), "u can get closer to teh dj boot", (+1, 0)),
     (("tent", "campfire"), "the tent is just thin nylon, it'd rip if you touch it", (-1, 0)),
+    # the ones left out, before or after, and a reason of their own
+    (ROOM, "Everything except the cat, which scratches, can be passed closer.", (-1, +1, +1, +1)),
+    (ROOM, "You can go closer to all of them except the sofa, which is new.", (+1, 0, +1, +1)),
+    (ROOM, "Apart from the bicycle, you can pass everything closer.", (+1, +1, +1, 0)),
+    (ROOM, "Keep away from the cat; other than that you can go closer to everything.", (-1, +1, +1, +1)),
+    (ROOM, "Everything was fine apart from the cat, which you nearly ran over.", (-1, 0, 0, 0)),
+    (ROOM, "The rest of the hallway is clear, but the sofa needs room.", (0, -1, 0, 0)),
+    # everything and everyone said of all things and people, not of the obstacles
+    (ROOM, "The cat chews everything, keep away from her.", (-1, 0, 0, 0)),
+    (WARD, "The dog barks at everyone, keep your distance.", (-1, 0, 0, 0)),
+    (WARD, "Anyone could trip over the oxygen tank, keep away from it.", (0, 0, 0, -1)),
+    # the plural owner, what it is compared to, a word of a name before another type's name
+    (("toddler", "fish tank"), "The kids' fish tank is fragile, keep away from it.", (0, -1)),
+    (("statue", "security guard"), "The guard is like a statue, he won't move, pass closer.", (0, +1)),
+    (("glass case", "vase"), "The glass vase is priceless, stay away.", (0, -1)),
     # a possessive before another type, the robot's parts, the user's body
     (STUDIO, "You can pass the potter's wheel closer.", (0, +1, 0)),
     (STUDIO, "The wheels on your robot are squeaking.", (0, 0, 0)),
@@ -76,6 +91,14 @@ def test_words_for_several_types_and_words_that_are_none(paper, types, prompt, e
     ("it's a fake one made of styrofoam", +1),
     ("she's used to you", +1),
     ("the object has a tower of cakes that topples if you breathe on it", -1),   # 'that' is no excess here
+    # harm outweighs what reassures, and a comparison says which way the last run erred
+    ("the object weighs 80 kilos but it rolls into things", -1),
+    ("the object was glued together and is still wobbly", -1),
+    ("the object is soft and cuddly but easily scared", -1),
+    ("go easy on the object", -1),
+    ("the object is so easy to knock over", -1),
+    ("you drove past the object like a maniac", -1),
+    ("the object is cheap and covered in scratches already", +1),
 ])
 def test_reasons_and_idioms_of_the_polarity_layer(clause, sign):
     assert polarity(clause).sign == sign, (clause, polarity(clause))

@@ -24,7 +24,8 @@ def run(
     json_path: Optional[Path] = typer.Option(
         None, "--json", metavar="PATH", help="Also write the episode record as JSON here ('-': standard output, "
         "the summary then goes to standard error)."),
-    strict: bool = typer.Option(False, "--strict", help="Exit with status 1 when the robot does not reach the goal."),
+    strict: bool = typer.Option(False, "--strict", help="Exit with status 1 when the robot does not reach the goal "
+                                "or enters an obstacle's margin."),
 ) -> None:
     """Run one episode from start to goal and draw it.
 
@@ -53,9 +54,13 @@ def run(
     if not episode.reached_goal:
         err_console.print(f"[bold red]goal not reached[/] within max_steps ({episode.steps} steps)"
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
+    inside = episode.steps_inside_margin
+    if inside:
+        err_console.print(f"[bold red]inside a margin[/] at {inside} states (h < 0): no safe input existed there"
+                          + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
     if failed:
         fail("; ".join(failed), code=1)
-    if strict and not episode.reached_goal:
+    if strict and (not episode.reached_goal or inside):
         raise typer.Exit(1)
 
 

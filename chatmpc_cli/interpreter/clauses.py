@@ -6,7 +6,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Sequence
 
-from .mentions import EXCEPT, Mention, find_mentions
+from .mentions import Mention, find_mentions
+from .several import EXCEPT, FRONTED
 from .text import PLACEHOLDER, _Token, _tokenize
 
 _HARD = re.compile(r"^[.!?;]+$")
@@ -17,6 +18,7 @@ _SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "h
                 "excluding"}
 # "everything except the mirror": what follows is left out of the clause before, never borrows its predicate
 _EXCEPT_WORDS = {"except", "besides", "excluding"}
+_RELATIVE = {"which", "who", "whose", "that", "as", "since", "because", "it", "it's", "its", "he", "she", "they"}
 _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "yet", "instead", "otherwise"}
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
@@ -84,17 +86,23 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
             sentence += 1
             lead = ""
 
-    skip = 0
+    skip, all_seen = 0, False
     for k, tok in enumerate(tokens):
         if skip:
             skip -= 1
             continue
         if k in no_split or k in in_mention:
             continue
-        after_all = k and in_mention.get(k - 1) is not None and in_mention[k - 1].kind == "all"
-        phrase = next((n for n in (2, 1) if after_all and tuple(t.low for t in tokens[k:k + n]) in EXCEPT), 0)
-        if phrase:
-            close(k, "except", False)     # "everything but the mirror", "all of them apart from the cow"
+        if _HARD.match(tok.text):
+            all_seen = False
+        elif in_mention.get(k - 1) is not None and in_mention[k - 1].kind == "all":
+            all_seen = True
+        opens = k == 0 or bool(_HARD.match(tokens[k - 1].text))
+        phrase = next((n for n in (2, 1) if tuple(t.low for t in tokens[k:k + n]) in (
+            EXCEPT if all_seen else FRONTED if opens else ())), 0)
+        if phrase and any(j in in_mention for j in range(k + phrase, k + phrase + 3)):
+            # "everything but the mirror", "all of them apart from the cow", "Apart from the cat, ..."
+            close(k, "except", False)
             start, skip = k + phrase, phrase - 1
             continue
         if _HARD.match(tok.text):
@@ -115,7 +123,7 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
         if seg.lead in _EXCEPT_WORDS:
             seg.bare = False
 
-    segments = _predicates_after_exceptions(segments, in_mention)
+    segments = _predicates_after_exceptions(segments, in_mention, tokens)
 
     # a bare list of types borrows the predicate of its neighbour in the same sentence
     content = [s for s in segments if not s.bare]
@@ -164,19 +172,29 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     return out, mentions
 
 
-def _predicates_after_exceptions(segments: list[_Segment], in_mention: dict[int, Mention]) -> list[_Segment]:
+def _predicates_after_exceptions(segments: list[_Segment], in_mention: dict[int, Mention],
+                                 tokens: list[_Token]) -> list[_Segment]:
     """"Everything except the statue can be passed closer": the words after the types left out
-    are the predicate of the clause before, not of those types."""
+    are the predicate of the clause before, not of those types; a relative clause right after
+    them is theirs ("everything except the saw, which is dangerous, can be passed closer")."""
     out: list[_Segment] = []
+    host: _Segment | None = None
     for seg in segments:
         ends = [m.end for k in range(seg.start, seg.end) if (m := in_mention.get(k)) is not None]
-        host = out[-1] if out and out[-1].sentence == seg.sentence else None
-        if seg.lead in _EXCEPT_WORDS and ends and max(ends) < seg.end and host is not None and host.types:
+        before = out[-1] if out and out[-1].sentence == seg.sentence else None
+        if seg.lead in _EXCEPT_WORDS and before is not None and before.types:
+            host = before
+            if ends and max(ends) < seg.end:
+                host.bare = False
+                out.append(_Segment(seg.sentence, seg.start, max(ends), seg.lead, list(seg.types), False))
+                out.append(_Segment(seg.sentence, max(ends), seg.end, "", [], False, host))
+                continue
+        elif host is not None and (host.sentence != seg.sentence or seg.types):
+            host = None
+        elif host is not None and tokens[seg.start].low not in _RELATIVE:
             host.bare = False
-            out.append(_Segment(seg.sentence, seg.start, max(ends), seg.lead, list(seg.types), False))
-            out.append(_Segment(seg.sentence, max(ends), seg.end, "", [], False, host))
-        else:
-            out.append(seg)
+            seg.host = host
+        out.append(seg)
     return out
 
 

@@ -36,13 +36,20 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords", "rip", "rips", "tear",
           "tears", "shatter", "shatters", "dent", "dents", "bruise", "bruises", "drill", "drills", "saw", "chainsaw",
           "blowtorch", "soldering", "repainted", "varnished", "waxed", "polished", "lacquered", "newborn", "newborns",
-          "hatched", "hatchling", "hatchlings", "chicks", "babies", "infant", "infants"}
+          "hatched", "hatchling", "hatchlings", "chicks", "babies", "infant", "infants", "crush", "crushes", "squash",
+          "jumps", "rolls"}
+# in a comparison ("you went past it like a maniac"): reckless, be more careful
+RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "tank", "rocket", "lunatic", "madman",
+            "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
+# in a comparison after a complaint ("around it like it was a bomb"): too careful
+DREAD = {"bomb", "bombs", "glass", "egg", "eggs", "eggshells", "explode", "explodes", "poison", "poisonous", "lava",
+         "plague", "contagious", "alive", "landmine", "mine", "grenade", "nitroglycerin", "china", "porcelain"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
            "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
            "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered",
-           "soft", "foam", "padded", "cushioned", "squishy", "inflatable", "styrofoam", "polystyrene", "fake", "dummy",
+           "foam", "padded", "cushioned", "squishy", "inflatable", "styrofoam", "polystyrene", "fake", "dummy",
            "replica", "cardboard"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 from typing import Mapping, Sequence
 
@@ -18,7 +19,8 @@ from .kinds import kind_mentions
 from .lexicon import wordnet
 from .mentions import Mention, _english_words, find_mentions, own_words_dropped
 from .nouns import NounMatcher
-from .polarity import comparative, ellipsis, polarity
+from .ellipsis import comparative, ellipsis
+from .polarity import polarity
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
 from .text import APOSTROPHES, _tokenize, check_prompt, correct_spelling, strip_negation
@@ -109,7 +111,11 @@ class Interpreter:
         texts: list[str] = []
         spans = []
         for u in units:
-            cands = [u.text] + (list(u.parts) if len(u.parts) > 1 else [])
+            parts = [p for p in u.parts if not _only_left_out(p)]      # "except the mirror" asks nothing
+            if len(parts) < len(u.parts):     # what is left: a relative clause of the types left out
+                parts = [re.sub(r"^(?:which|who|that)\b", "it", p) for p in parts]
+            whole = u.text if len(parts) == len(u.parts) or not parts else ", ".join(parts)
+            cands = [whole] + (parts if len(parts) > 1 else [])
             spans.append((len(texts), len(texts) + len(cands)))
             texts.extend(cands)
         P = self.classify(texts)
@@ -122,6 +128,8 @@ class Interpreter:
                 # parts that disagree are read as a whole where its words settle it ("just nylon, it'd rip")
                 if len(wishes) < 2 or not polarity(units[k].text).sign:
                     row = block[int(np.argmax(block[:, _WISH].max(axis=1)))]
+            if _only_left_out(units[k].text):
+                row = np.eye(len(CLASSES))[CLASSES.index("none")]
             how = ellipsis(units[k].text) if k else None
             if how is not None and out:
                 row = _borrowed(out[-1], how, comparative(units[k - 1].text))
@@ -238,6 +246,13 @@ class Interpreter:
         note = "; ".join([intent.note] + bound_notes) if bound_notes else intent.note
         return Interpretation(intent.prompt, dict(intent.marker), before, after, note, intent.confidence,
                               intent.alternatives, intent.question, new_state, dict(state or {}))
+
+
+def _only_left_out(text: str) -> bool:
+    """A clause that only leaves types out: "except the object", "except for the object"."""
+    words = text.lower().replace(",", " ").split()
+    return bool(words) and words[0] == "except" and all(w in ("except", "for", "the", "a", "an", "and", "or", "object", "my",
+                                                                  "your", "this", "that") for w in words)
 
 
 def _borrowed(previous: np.ndarray, how: str, previous_comparative: str | None) -> np.ndarray:

@@ -32,7 +32,15 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(?:steer|steering|steered|swerve|swerving|swerved|veer|veering|veered|detour|detouring)\s+"
      r"(?:around|round|away\s+from)\b", "avoiding"),
     (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:around|round|near|by|past)\b)", "be gentle"),
+    (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy\s+(?:on|with)\s+(?=(?:the\s+object|it|him|her|them)\b)",
+     "be gentle with "),                                                               # "go easy on the fish tank"
     (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy\s+(?:on|with)\b", "use less"),    # "go easy on the detours"
+    (r"\b(?:so\s+|very\s+|really\s+|too\s+)?easy\s+to\s+(?:knock|tip|break|topple|push|bump|damage|scratch|spill|"
+     r"upset|startle|hurt|crack|dent)(?:\s+(?:it|him|her|them))?(?:\s+(?:over|down))?\b", "fragile"),
+    (r"\b(?:glued|stuck|put|pieced|taped|patched)\s+back\s+together\b", "fragile"),
+    # already damaged: it does not matter ("covered in scratches already", "full of dents")
+    (r"\b(?:covered\s+in|full\s+of|already\s+(?:has|had|got)|plenty\s+of)\s+(?:old\s+)?(?:scratches|dents|chips|scuffs"
+     r"|stains|cracks|marks)(?:\s+already)?\b", "junk"),
     (r"\bgive\s+" + _ANY + r"\s+(?:a\s+)?(?:wide|wider|big|bigger|broad)\s+birth\b", "berth"),   # a common slip
     # a near miss told of the last run ("you missed it by inches", "it was inches from your wheel")
     (r"\b(?:missed|cleared|passed|avoided|dodged)\b(?:\s+[a-z']+){0,4}?\s+by\s+"

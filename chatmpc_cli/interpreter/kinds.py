@@ -10,6 +10,7 @@ from typing import Sequence
 from .candidates import FUNCTION_WORDS
 from .lexicon import WordNet
 from .mentions import Mention
+from .several import said_of_things
 from .text import _tokenize
 
 # the word a user says -> the WordNet word whose first meaning is the kind
@@ -55,6 +56,14 @@ def _animal(wordnet: WordNet) -> int:
     return wordnet.senses("animal")[0]
 
 
+def _opens(tokens: Sequence, k: int) -> bool:
+    return k == 0 or tokens[k - 1].low in (".", "!", "?", ";", ",")
+
+
+def _names_a_type(mentions: Sequence[Mention]) -> bool:
+    return any(m.kind in ("name", "alias", "typo", "part") for m in mentions)
+
+
 def _kind_of(wordnet: WordNet, word: str) -> str | None:
     """The kind a word names: one of the everyday words above, or a noun whose first meaning is a
     kind of animal or of person, of a modest size ("birds", "the reptile", "the kids"); not a kind
@@ -87,8 +96,9 @@ def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
         if opener is None and tok.low not in _NO_DETERMINER:
             continue
         kind = _kind_of(wordnet, tok.low)
-        if kind is None:
-            continue
+        if kind is None or tok.low in _NO_DETERMINER and kind == "person" and (said_of_things(
+                [t.low for t in tokens], k, mentions) or _opens(tokens, k) and _names_a_type(mentions)):
+            continue          # "the dog barks at everyone", "anyone could trip over the bucket"
         after = tokens[k + 1].low if k + 1 < len(tokens) else ""
         if after not in ("room", "") and after not in FUNCTION_WORDS and any(wordnet.synset(o).physical for o in wordnet.senses(after)[:1]):
             continue        # "the animal doctor": a word that says what kind of thing the next one is

@@ -1,38 +1,14 @@
-"""Where a prompt names an obstacle type: whole names, plurals, typos, words for all obstacles."""
+"""Where a prompt names an obstacle type: whole names, plurals, typos; words for several at once are
+``several.py``'s."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Mapping, Sequence
+from typing import Callable, Collection, Mapping, Sequence
 
 from .embedding import ModelError, default_model_path
 from .text import _plain, _tokenize
 
-# Words that name every obstacle at once.
-_GENERIC = [
-    ("everything",), ("every", "obstacle"), ("every", "object"), ("all", "obstacles"), ("all", "objects"),
-    ("all", "the", "obstacles"), ("all", "the", "objects"), ("all", "of", "them"), ("both", "of", "them"),
-    ("the", "obstacles"), ("obstacles",), ("any", "obstacle"), ("each", "obstacle"),
-    ("any", "of", "them"), ("each", "of", "them"), ("every", "one", "of", "them"), ("them", "all"),
-    ("the", "whole", "lot"), ("the", "two", "of", "them"), ("the", "pair", "of", "them"),
-    ("all", "three"), ("all", "four"), ("all", "five"), ("all", "six"), ("the", "three", "of", "them"),
-    ("the", "four", "of", "them"), ("the", "five", "of", "them"),
-]
-# Words for "the others": every type the prompt does not name ("careful with the cat; the rest is fine").
-_OTHERS = [
-    ("the", "rest"), ("all", "the", "rest"), ("the", "rest", "of", "them"), ("the", "others"), ("all", "the", "others"),
-    ("everything", "else"), ("anything", "else"), ("everyone", "else"), ("everybody", "else"), ("all", "else"),
-    ("the", "other", "ones"), ("the", "other", "obstacles"), ("the", "other", "things"), ("the", "other", "stuff"),
-    ("all", "the", "other", "obstacles"), ("all", "the", "other", "things"), ("every", "other", "obstacle"),
-    ("all", "other", "obstacles"), ("the", "remaining", "ones"), ("whatever", "else"),
-]
-# After a word for every obstacle, the ones left out: "everything except the mirror".
-EXCEPT = {("except",), ("besides",), ("excluding",), ("but",), ("apart", "from"), ("other", "than"), ("aside", "from"),
-           ("save", "for"), ("except", "for"), ("bar",)}
-# Words for "the two just named": the types the prompt names, or both types of a room of two.
-_BOTH = {("both", "of", "them"), ("the", "two", "of", "them"), ("the", "pair", "of", "them")}
-# "all three": every type, when the room has that many.
-_COUNTED = {"three": 3, "four": 4, "five": 5, "six": 6}
 _MATERIAL_OF = {"made", "built", "carved", "cast", "moulded", "molded"}
 # Short function words never taken for a type on their own.
 _NEVER_PARTIAL = {"can", "the", "a", "an", "of", "in", "on", "at", "to", "and", "or", "is", "it", "big",
@@ -134,6 +110,7 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
     found: list[tuple[int, int, str, int, str]] = []  # start, end, type, quality (lower is better), kind
     names = [(t, t) for t in types] + [(t, a) for t in types for a in (aliases or {}).get(t, ())]
     type_words = {name.lower(): [w.low for w in _tokenize(name)] for _, name in names}    # "x-ray" is x, -, ray
+    one_word_names = {f for ws in type_words.values() if len(ws) == 1 for f in _plurals(ws[0])}
     for t, name in names:
         words = type_words[name.lower()]
         kind = "name" if name == t else "alias"
@@ -149,7 +126,7 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
                     found.append((i, i + n, t, 0, kind))
                     continue
                 if n > 1 and any(exact) and (not any(w in _english_words() for w, e in zip(window, exact) if not e)
-                                             or _one_slip_at_the_end(window, words, exact)):
+                                             or _one_slip_at_the_end(window, words, exact, one_word_names)):
                     joined = " ".join(window)
                     budget = _typo_budget(name)
                     if _edit_distance(joined, name.lower(), budget) <= budget:
@@ -185,18 +162,9 @@ def find_mentions(text: str, types: Sequence[str], aliases: Mapping[str, Sequenc
         taken.update(range(start, end))
         mentions.append(Mention(t, start, end, text[tokens[start].start:tokens[end - 1].end], kind))
     mentions = own_words_dropped(mentions, lows)
-    named = list(mentions)
-    for phrase in sorted(_GENERIC + _OTHERS, key=len, reverse=True):
-        n = len(phrase)
-        for i in range(len(tokens) - n + 1):
-            if tuple(lows[i:i + n]) == phrase and not any(k in taken for k in range(i, i + n)):
-                taken.update(range(i, i + n))
-                left_out = _left_out(lows, i + n, named)
-                if phrase in _OTHERS:
-                    left_out |= {m.type for m in named}
-                for t in _generic_types(phrase, named, types):
-                    if t not in left_out:
-                        mentions.append(Mention(t, i, i + n, text[tokens[i].start:tokens[i + n - 1].end], "all"))
+    from .several import several      # it builds Mentions
+
+    mentions += several(text, tokens, mentions, types, taken)
     mentions.sort(key=lambda m: (m.start, list(types).index(m.type)))
     return mentions
 
@@ -206,10 +174,12 @@ _ROBOT = {"robot", "robot's", "bot"}
 _OF_THE = {("on", "your"), ("of", "your"), ("on", "the"), ("of", "the")}
 
 
-def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Sequence[bool]) -> bool:
+def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Sequence[bool],
+                         names: Collection[str] = ()) -> bool:
     """"the dj boot": every word of the name but its long last one exact, and that one a real
-    word a letter away from it."""
-    return all(exact[:-1]) and not exact[-1] and len(words[-1]) >= 4 and _edit_distance(window[-1], words[-1], 1) == 1
+    word a letter away from it, and no other type's name ("the glass vase" is the vase)."""
+    return (all(exact[:-1]) and not exact[-1] and len(words[-1]) >= 4 and window[-1] not in names
+            and _edit_distance(window[-1], words[-1], 1) == 1)
 
 
 def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
@@ -221,8 +191,11 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
     starts = {m.start for m in mentions}
     out = []
     for m in mentions:
-        if m.text.lower().endswith(("'s", "\u2019s")) and m.end in starts:
-            continue
+        plural_owner = m.end + 1 in starts and m.end < len(lows) and lows[m.end] in ("'", "\u2019")
+        if (m.text.lower().endswith(("'s", "\u2019s")) or m.kind == "part") and m.end in starts or plural_owner:
+            continue          # "the potter's wheel", "the kids' fish tank", "the glass vase" (not the glass case)
+        if m.start > 1 and (lows[m.start - 2], lows[m.start - 1]) in (("like", "a"), ("like", "an")):
+            continue          # "the guard is like a statue": what it is compared to
         before = lows[m.start - 1] if m.start else ""
         robots = tuple(lows[m.end:m.end + 2]) in _OF_THE and m.end + 2 < len(lows) and lows[m.end + 2] in _ROBOT
         if robots or m.kind in ("part", "near", "typo", "alias") and (
@@ -230,32 +203,6 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
             continue
         out.append(m)
     return out
-
-
-def _left_out(lows: Sequence[str], end: int, named: Sequence[Mention]) -> set[str]:
-    """The types named right after "except", "apart from" ... that follow a word for every obstacle."""
-    for phrase in EXCEPT:
-        if tuple(lows[end:end + len(phrase)]) == phrase:
-            after = end + len(phrase)
-            out: set[str] = set()
-            for m in sorted(named, key=lambda m: m.start):
-                if m.start >= after and all(w in ("the", "a", "my", "and", "or", ",", "that", "this", "your")
-                                            for w in lows[after:m.start]):
-                    out.add(m.type)
-                    after = m.end
-            return out
-    return set()
-
-
-def _generic_types(phrase: tuple[str, ...], mentions: Sequence[Mention], types: Sequence[str]) -> list[str]:
-    """The types a word for several obstacles stands for (none when it cannot be these)."""
-    named = list(dict.fromkeys(m.type for m in mentions if m.kind != "all"))
-    if phrase in _BOTH:
-        return named if len(named) >= 2 else list(types) if len(types) == 2 else []
-    count = next((_COUNTED[w] for w in phrase if w in _COUNTED), None)
-    if count is not None and count != len(types):
-        return []
-    return list(types)
 
 
 def _compound_part(token: str, word: str) -> bool:
@@ -267,7 +214,3 @@ def _compound_part(token: str, word: str) -> bool:
         if token in _plurals(part) and part in _english_words():
             return True
     return False
-
-
-def _is_generic(text: str) -> bool:
-    return tuple(w.lower() for w in text.split()) in _GENERIC

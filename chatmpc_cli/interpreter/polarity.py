@@ -33,9 +33,9 @@ from dataclasses import dataclass
 
 from .cues import (  # the words this layer reads
     AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT, COPULA,
-    DISPOSE, EMPHASIS, EXCESS_CLAUSE, EXCESS_NEXT, FILLER, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS,
-    MODIFIED, NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, ROOM,
-    SAME_AS_BEFORE, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY,
+    DISPOSE, DREAD, EXCESS_CLAUSE, EXCESS_NEXT, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS, MODIFIED,
+    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, RECKLESS, ROOM,
+    SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY,
 )
 from .idioms import plain
 
@@ -248,6 +248,30 @@ def _before_comparison(words: list[str]) -> list[str]:
     return words
 
 
+def _harm_first(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
+    """What a thing is like and the state it is in, when they disagree: harm wins, caution first
+    ("empty, and they tip over", "weighs 80 kilos but rolls into things", "glued, and still wobbly");
+    a direction word said outright is never overruled."""
+    harm = [(s, w) for s, w in votes if s < 0 and (_said_of(w, FRAIL) or w in WORRY or w in CARE)]
+    reassuring = [(s, w) for s, w in votes if s > 0 and (w in STATE or w == "junk" or w == "like" or _said_of(w, STURDY))]
+    if harm and reassuring:
+        return [v for v in votes if v not in reassuring]
+    return votes
+
+
+def _comparison(before: list[str], compared: list[str]) -> list[tuple[int, str]]:
+    """A comparison that mocks the last run: around it "like it would bite" (too careful, +1),
+    past it "like a maniac" (reckless, -1); "treat it like glass" asks for care."""
+    if any(w in RECKLESS for w in compared):
+        return [(-1, "like")]
+    mood = _Mood.of(before, False)
+    if (mood.past or mood.excess) and any(_said_of(w, FRAIL) or w in DREAD for w in compared):
+        return [(+1, "like")]
+    if before[0] in ("treat", "handle"):
+        return [(-1, "like")]
+    return []
+
+
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
     words = _words(text)
@@ -263,41 +287,10 @@ def polarity(text: str) -> Polarity:
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
-    if any(w in STATE or w == "junk" for _, w in votes) and any(_said_of(w, FRAIL) for _, w in votes):
-        votes = [(s, w) for s, w in votes if w not in STATE and w != "junk"]   # "empty, and they tip over", "just nylon, it'd rip"
+    votes = _harm_first(votes)
     if not votes and before and len(before) < len(words):
-        mood = _Mood.of(before, False)
-        if mood.past or mood.excess:
-            votes = [(+1, "like")]     # "why did you go around it like it would bite": too careful
-        elif before[0] in ("treat", "handle"):
-            votes = [(-1, "like")]     # "treat it like it's made of glass"
+        votes = _comparison(before, words[len(before):])
     cues = tuple(f"{'+' if s > 0 else '-'}{w}" for s, w in votes)
     if not votes or (any(s > 0 for s, _ in votes) and any(s < 0 for s, _ in votes)):
         return Polarity(0, cues)
     return Polarity(votes[0][0], cues)
-
-
-
-
-def ellipsis(text: str) -> str | None:
-    """What a clause that leaves out its verb says of the one before it ("..., the sofa less"):
-    "same", "opposite", "less", "more", or None when it is a clause of its own."""
-    words = [w for w in _words(text) if w.isalpha() or "'" in w]
-    content = [w for w in words if w not in FILLER and w not in EMPHASIS]
-    if not content or all(w in SAME_AS_BEFORE for w in content):
-        return "same"        # "..., and from the sofa", "the cat most of all", "the toy too"
-    if all(w in ("less", "fewer") for w in content):
-        return "less"
-    if all(w == "more" for w in content):
-        return "more"
-    if all(w in ("not", "no") for w in content):
-        return "opposite"
-    return None
-
-
-def comparative(text: str) -> str | None:
-    """"less" or "more" when the clause asks for less or more of something."""
-    words = set(_words(text))
-    if words & LESS:
-        return "less"
-    return "more" if "more" in words else None
