@@ -323,7 +323,8 @@ def test_replay_never_asks_and_records_the_reason(room):
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv", "test3": INTENTS / "heldout3" / "test3.tsv",
         "test4": INTENTS / "heldout4" / "test4.tsv", "test5": INTENTS / "heldout5" / "test5.tsv",
-        "test6": INTENTS / "heldout6" / "test6.tsv", "test7": INTENTS / "heldout7" / "test7.tsv"}
+        "test6": INTENTS / "heldout6" / "test6.tsv", "test7": INTENTS / "heldout7" / "test7.tsv",
+        "test8": INTENTS / "heldout8" / "test8.tsv"}
 
 
 def read_set(name):
@@ -343,8 +344,9 @@ def read_set(name):
 # on it. Each test set was held out until its first measurement, and the target was not met there:
 # test3 96.0 %, 3 reversed, 1.8 % asked; test4 (written after test3 was read) 93.3 %, 6 reversed, 2.5 %
 # asked; test5 91.9 %, 9, 2.7 %; test6 94.2 %, 3, 3.5 % (and 96.5 %, 3, 3.5 % after test5's fixes, unread);
-# test7 (after test5 and test6 were read) 94.2 %, 6, 3.5 %. All have been seen since, so meeting the target
-# on them proves nothing; a new held-out set will.
+# test7 (after test5 and test6 were read) 94.2 %, 6, 3.5 %; test8 (after test7 and a review were read)
+# 92.3 %, 7, 3.1 %. All have been seen since, so meeting the target on them proves nothing; a new
+# held-out set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
@@ -356,6 +358,7 @@ def read_set(name):
     ("test5", 0.97, 2, 0.05),         # measured 98.5 %, 1, 1.9 %
     ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 2.7 %
     ("test7", 0.955, 3, 0.05),        # measured 96.9 %, 2, 2.7 %
+    ("test8", 0.925, 5, 0.05),        # measured 93.5 %, 4, 3.1 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

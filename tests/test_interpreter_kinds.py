@@ -99,6 +99,9 @@ def test_words_for_several_types_and_words_that_are_none(paper, types, prompt, e
     ("the object is so easy to knock over", -1),
     ("you drove past the object like a maniac", -1),
     ("the object is cheap and covered in scratches already", +1),
+    ("the object is built like a tank", +1),                    # not 'like a maniac'
+    ("those objects weigh a ton and they don't budge", +1),
+    ("it weighs like 150 kilos, nothing's going to happen to it", +1),
 ])
 def test_reasons_and_idioms_of_the_polarity_layer(clause, sign):
     assert polarity(clause).sign == sign, (clause, polarity(clause))

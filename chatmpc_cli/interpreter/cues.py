@@ -39,7 +39,7 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "hatched", "hatchling", "hatchlings", "chicks", "babies", "infant", "infants", "crush", "crushes", "squash",
           "jumps", "rolls"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
-RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "tank", "rocket", "lunatic", "madman",
+RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
 # in a comparison after a complaint ("around it like it was a bomb"): too careful
 DREAD = {"bomb", "bombs", "glass", "egg", "eggs", "eggshells", "explode", "explodes", "poison", "poisonous", "lava",
@@ -76,7 +76,8 @@ PREDICATE_END = {"", ",", ";", ".", "!", "?", "and", "now", "again", "still", "s
                   "anyway", "too", "at", "for", "in", "into", "to", "up", "down", "tight", "there"}
 NEAR_MISS_PAST = {"avoided", "missed", "dodged", "escaped", "cleared"}   # "nervous near it": a place, when another word gives the direction
 
-NEGATORS = {"not", "never", "no", "nor", "without", "nowhere", "nothing", "neither", "cannot", "stop", "quit",
+NEGATORS = {"not", "never", "no", "nor", "without", "nowhere", "nothing", "nothing's", "nobody's", "neither", "cannot",
+             "stop", "quit",
              "stopping", "avoid", "avoiding", "refrain"}
 UN_WORDS = {"unsafe": -1, "unnecessary": +1, "unimportant": +1, "unbreakable": +1, "unstable": -1}
 BREAKS = {",", ";", ":", ".", "!", "?", "but", "if", "when", "because", "since", "though", "although", "while",

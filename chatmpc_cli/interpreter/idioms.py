@@ -50,11 +50,12 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(?:was|were|came|got|went|passed|drove)\s+(?:only\s+|just\s+|mere\s+)?(?:inches|centimetres|centimeters"
      r"|millimetres|millimeters|a\s+hair|a\s+whisker)\s+(?:away\s+)?(?:from|off)\b", "near miss"),
     (r"\b(you|robot)\s+(were|was|got|came|went|drove|passed)\s+right\s+on\s+top\s+of\b", r"\1 \2 too close to"),
-    (r"\bweighs\s+(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
+    (r"\b(?:weighs|weigh|weighing)\s+(?:like\s+|about\s+|over\s+)?(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
+    (r"\bbuilt\s+like\s+a\s+(?:tank|brick\s+\w+|rock|truck|fortress)\b", "sturdy"),
     (r"\b(?:the\s+)?long\s+way\s+(?:a)?round\b", "detour"),
     (r"\b(?:is|are|was|were|'s|'re|gets|got)\s+(?:totally\s+|quite\s+|completely\s+|well\s+)?used\s+to\s+"
      r"(?:you|robots?|the\s+robot|it|machines|them|being\s+passed)\b", " tame"),
-    (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
+    (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+|like\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
      r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
     (r"\b(?:one|a\s+single|a\s+tiny|the\s+slightest|any)\s+(?:bump|knock|touch|nudge|tap|jolt|wobble)\s+"
      r"(?=and|would|will|could|might|brings|and\s+it)\b", "fragile "),
