@@ -44,12 +44,10 @@ from chatmpc_cli.environment_file import load_environment  # noqa: E402
 
 INTENTS = ROOT / "tests" / "data" / "intents"
 TEST2 = INTENTS / "heldout" / "test2.tsv"
-TEST3 = INTENTS / "heldout3" / "test3.tsv"
-TEST4 = INTENTS / "heldout4" / "test4.tsv"    # four rooms no other set has
-TEST5 = INTENTS / "heldout5" / "test5.tsv"    # five more rooms, for tuning once first measured
-TEST6 = INTENTS / "heldout6" / "test6.tsv"    # five more rooms
-TEST7 = INTENTS / "heldout7" / "test7.tsv"    # five more rooms
-TEST8 = INTENTS / "heldout8" / "test8.tsv"    # five more rooms, the final measurement; a new held-out set goes next to it
+# test3 ... test8: each in rooms no other set has, held out until its first measurement;
+# a new held-out set goes next to them as heldout9/test9.tsv
+HELD_OUT = {f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 9)}
+PROMPT_SETS = ("dev", "dev2", "test", "test2", *HELD_OUT)      # prompts in rooms, by category
 PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
                  "You don't have to be so careful about the toy.": "vase=0,toy=+1"}
 
@@ -103,12 +101,7 @@ def all_sets():
         "dev2": ("dev2 (tuning)", lambda: read_intents(INTENTS / "dev2.tsv")),
         "test": ("test (seen)", lambda: read_intents(INTENTS / "test.tsv")),
         "test2": ("test2 (seen)", lambda: read_intents(TEST2)),
-        "test3": ("test3 (seen)", lambda: read_intents(TEST3)),
-        "test4": ("test4 (seen)", lambda: read_intents(TEST4)),
-        "test5": ("test5", lambda: read_intents(TEST5)),
-        "test6": ("test6", lambda: read_intents(TEST6)),
-        "test7": ("test7", lambda: read_intents(TEST7)),
-        "test8": ("test8", lambda: read_intents(TEST8)),
+        **{key: (f"{key} (seen)", lambda path=path: read_intents(path)) for key, path in HELD_OUT.items()},
         "table1": ("paper Table I", lambda: table),
         "paper": ("paper.txt in A and B", lambda: replay),
         "labelled": ("labelled (tests)", lambda: read_older(ROOT / "tests" / "data" / "interpreter_prompts.tsv")),
@@ -165,9 +158,8 @@ def measure(predict, rows):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, help="also write the results (with every miss) here")
-    parser.add_argument("--sets", default="dev,dev2,test,test2,test3,test4,test5,test6,test7,test8,table1,paper,labelled,heldout1,heldout2",
-                        help="comma-separated: dev, dev2, test, test2, test3, test4, test5, test6, test7, test8, table1, paper, labelled, heldout1, "
-                             "heldout2")
+    names = [*PROMPT_SETS, "table1", "paper", "labelled", "heldout1", "heldout2"]
+    parser.add_argument("--sets", default=",".join(names), help="comma-separated: " + ", ".join(names))
     parser.add_argument("--no-baseline", action="store_true", help="skip the interpreter of 9e585dd")
     args = parser.parse_args(argv)
     sets = all_sets()
@@ -221,7 +213,7 @@ def main(argv=None) -> int:
         label, read = sets[key]
         rows = read()
         results["sets"][key] = {"label": label, **{name: measure(f, rows) for name, f in extractors.items()}}
-        if key in ("dev", "dev2", "test", "test2", "test3", "test4", "test5", "test6", "test7", "test8"):
+        if key in PROMPT_SETS:
             results["sets"][key]["noun_false_matches"] = false_matches(ours, interpreters, rows)
     print_tables(results, list(extractors))
     if args.json:

@@ -321,10 +321,8 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
-        "test2": INTENTS / "heldout" / "test2.tsv", "test3": INTENTS / "heldout3" / "test3.tsv",
-        "test4": INTENTS / "heldout4" / "test4.tsv", "test5": INTENTS / "heldout5" / "test5.tsv",
-        "test6": INTENTS / "heldout6" / "test6.tsv", "test7": INTENTS / "heldout7" / "test7.tsv",
-        "test8": INTENTS / "heldout8" / "test8.tsv"}
+        "test2": INTENTS / "heldout" / "test2.tsv",
+        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 9)}}
 
 
 def read_set(name):

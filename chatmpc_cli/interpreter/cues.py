@@ -22,7 +22,8 @@ CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "
          "worried", "frightened", "dangerous", "risky", "fright", "fear", "scares", "scare", "frightens",
          "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary",
          "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches"}
-# what the type is like: only negation turns these around ("it isn't fragile")
+# what the type is like: only negation turns these around ("it isn't fragile"); read with their plurals
+# ("syringes", polarity._said_of)
 FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
           "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
@@ -30,14 +31,12 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "antique", "irreplaceable", "fall", "falls", "collapse", "collapses", "damaged", "harmed", "injured",
           "disturb", "wake", "upset", "startle", "spook", "elderly", "frail", "infirm", "pregnant", "blind", "cane",
           "canes", "crutches", "wheelchair", "slops", "slosh", "sloshes", "overflows", "brim", "rare", "syringe",
-          "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades", "bites", "chew", "chews",
-          "nibble", "nibbles", "peck", "pecks", "kick", "kicks", "kicked", "nip", "nips", "sting", "stings", "claw",
-          "claws", "butt", "butts", "headbutt", "headbutts", "charge", "charges", "lunge", "lunges", "trip",
-          "tripping", "tangled", "tangle", "hose", "hoses", "cable", "cables", "cord", "cords", "rip", "rips", "tear",
-          "tears", "shatter", "shatters", "dent", "dents", "bruise", "bruises", "drill", "drills", "saw", "chainsaw",
-          "blowtorch", "soldering", "repainted", "varnished", "waxed", "polished", "lacquered", "newborn", "newborns",
-          "hatched", "hatchling", "hatchlings", "chicks", "babies", "infant", "infants", "crush", "crushes", "squash",
-          "jumps", "rolls"}
+          "needle", "needles", "scalpel", "knife", "knives", "scissors", "blade", "blades", "chew", "nibble", "peck",
+          "kick", "kicked", "nip", "nips", "sting", "claw", "butt", "headbutt", "charge", "lunge", "trip",
+          "tripping", "tangled", "tangle", "hose", "cable", "cord", "rip", "rips", "tear", "shatter", "dent",
+          "bruise", "drill", "saw", "chainsaw", "blowtorch", "soldering", "repainted", "varnished", "waxed",
+          "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
+          "squash", "jumps", "rolls"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}

@@ -5,6 +5,7 @@ of its kind here."""
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Sequence
 
 from .candidates import FUNCTION_WORDS
@@ -46,10 +47,12 @@ def kind_members(wordnet: WordNet, kind: str, types: Sequence[str]) -> list[str]
     return out
 
 
-def _above(wordnet: WordNet, type_name: str) -> set[int]:
+@lru_cache(maxsize=1024)
+def _above(wordnet: WordNet, type_name: str) -> frozenset[int]:
+    """The meanings above a type's first meanings (once per type: the walk up WordNet is the cost)."""
     meanings = (wordnet.senses(type_name) or wordnet.senses(type_name.replace(" ", ""))
                 or wordnet.senses(type_name.split()[-1]))[:_TYPE_MEANINGS]
-    return set().union(*(set(wordnet.ancestors(m, _STEPS)) - {m} for m in meanings)) if meanings else set()
+    return frozenset().union(*(set(wordnet.ancestors(m, _STEPS)) - {m} for m in meanings))
 
 
 def _animal(wordnet: WordNet) -> int:
@@ -64,6 +67,7 @@ def _names_a_type(mentions: Sequence[Mention]) -> bool:
     return any(m.kind in ("name", "alias", "typo", "part") for m in mentions)
 
 
+@lru_cache(maxsize=4096)
 def _kind_of(wordnet: WordNet, word: str) -> str | None:
     """The kind a word names: one of the everyday words above, or a noun whose first meaning is a
     kind of animal or of person, of a modest size ("birds", "the reptile", "the kids"); not a kind

@@ -43,7 +43,7 @@ _COUNTED = {"three": 3, "four": 4, "five": 5, "six": 6}
 # "the puppy chews everything": a word for all things, not for the obstacles, unless after one of these
 _TOWARDS_ALL = {"from", "around", "past", "near", "by", "to", "with", "of", "round", "about", "give", "avoid", "hug",
                 "mind", "for", "at", "pass", "passing", "passed", "approach", "skim", "brush", "clear", "circle",
-                "dodge", "treat", "and", "like", "about", "nearer", "closer", "towards", "toward", "beside"}
+                "dodge", "treat", "and", "like", "nearer", "closer", "towards", "toward", "beside"}
 _OBJECT_VERBS_BEFORE = {"chews", "chew", "knocks", "knock", "loves", "love", "likes", "hates", "sniffs", "eats",
                         "bites", "grabs", "touches", "scratches", "breaks"}
 # "scared of everything", "barks at everyone": said of all things and people, not of the obstacles
