@@ -5,7 +5,7 @@ happy with, or no preference (indifferent).  Bands are feasible by
 construction (:func:`draw_user`): a hidden theta* is drawn log-uniformly in
 [GAMMA_MIN, 1] per type, the episode is run at theta*, and each band is
 centred on the minimum clearance theta* gives that type, with a drawn
-half-width.  A theta* whose run misses the goal or softens the barrier is
+half-width, its lower edge clipped at 0 m (the margin's edge).  A theta* whose run misses the goal or softens the barrier is
 drawn again.
 
 After each trial the user looks at the minimum clearance per type.  If every
@@ -248,5 +248,6 @@ def draw_user(index: int, environment: str, types: Sequence[str], gamma0: Mappin
     for t in types:
         width = float(rng.uniform(*behaviour.half_width))
         centre = float(clearance[t])
-        bands[t] = None if indifferent[t] else (centre - width, centre + width)
+        low = max(centre - width, min(centre, 0.0))     # no clearance below 0 m: the margin is the edge
+        bands[t] = None if indifferent[t] else (low, centre + width)
     return SimulatedUser(index, environment, theta, bands, draws, behaviour)

@@ -50,7 +50,10 @@ NAMED = [
     (["replay", "nowhere.txt"], 2, "nowhere.txt: no such prompt file"),
     (["replay", "p.txt", "--env", "A", "--env", "nowhere"], 2, "nowhere: no such environment file"),
     (["chat", "--env", "A", "--profile", ""], 2, "is a folder"),
-    (["run", "--frobnicate"], 2, "No such option"),
+    (["run", "--frobnicate"], 2, "error: chatmpc run: No such option: --frobnicate"),
+    (["run", "--gama", "0.3"], 2, "No such option: --gama (Possible options: --gamma)"),
+    (["run", "--env"], 2, "error: chatmpc run: Option '--env' requires an argument; see 'chatmpc run --help'"),
+    (["nosuch"], 2, "error: chatmpc: No such command 'nosuch'; see 'chatmpc --help'"),
 ]
 
 
@@ -60,4 +63,4 @@ def test_named_bad_arguments_are_one_line_errors(tmp_path, monkeypatch, args, co
     (tmp_path / "p.txt").write_text("Separate from the vase.\n")
     outcome, result = invoke("arguments: named", *args)
     assert result.exit_code == code and words in result.stderr, explain(outcome, result)
-    assert outcome == ("usage" if "No such option" in words else "error"), explain(outcome, result)
+    assert outcome == "error", explain(outcome, result)

@@ -60,8 +60,22 @@ def test_a_drawn_user_is_satisfied_at_its_hidden_theta(parts):
             if band is None:
                 assert user.theta_star[t] == env.gamma0[t]      # indifferent: never asked about, stays
             else:
-                assert 0.1 <= band[1] - band[0] <= 0.4
+                assert 0.05 <= band[1] - band[0] <= 0.4 and band[0] >= 0.0
         assert any(b is not None for b in user.bands.values())
+
+
+def test_a_band_never_reaches_below_the_margin():
+    # A probe (plumbing only) whose run passes 3 cm from the vase: the band's lower edge is 0 m,
+    # not 3 cm minus a half-width of at least 5 cm.
+    def probe(gamma):
+        return {"vase": 0.03, "toy": 0.5}, True, 0
+
+    for i in range(20):
+        user = draw_user(i, "A", ("vase", "toy"), {"vase": 0.4, "toy": 0.4}, probe, np.random.default_rng(i),
+                         Behaviour(indifferent_rate=0.0))
+        low, high = user.bands["vase"]
+        assert low == 0.0 and 0.08 <= high <= 0.23
+        assert user.bands["toy"][0] > 0.25
 
 
 def test_the_user_speaks_about_the_type_furthest_out(bank):

@@ -10,6 +10,12 @@ from __future__ import annotations
 import sys
 
 import typer
+from typer.core import TyperGroup
+
+try:
+    from typer._click import exceptions as _click     # typer carries its own click since 0.25
+except ImportError:  # an older typer on the click package
+    from click import exceptions as _click
 
 from . import chat, interpret, replay, run, study
 from .common import console, err_console
@@ -28,7 +34,44 @@ def _plain_arguments() -> None:
 
 _plain_arguments()
 
+_NO_ARGS = getattr(_click, "NoArgsIsHelpError", ())    # click < 8.2 exits 0 with the help instead
+
+
+class _OneLineErrors(TyperGroup):
+    """click's own errors (a misspelt option, a missing value) as one line naming the
+    command, like every other error of the tool, not click's usage block."""
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        if not standalone_mode:
+            return super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        try:
+            rv = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except _NO_ARGS as exc:
+            exc.show()
+            sys.exit(exc.exit_code)
+        except _click.UsageError as exc:
+            where = self._where(exc, sys.argv[1:] if args is None else list(args))
+            err_console.print(f"error: {where}: {exc.format_message().rstrip('.')}; see '{where} --help'",
+                              soft_wrap=True, highlight=False, markup=False)
+            sys.exit(exc.exit_code)
+        except _click.ClickException as exc:
+            err_console.print(f"error: {exc.format_message()}", soft_wrap=True, highlight=False, markup=False)
+            sys.exit(exc.exit_code)
+        except _click.Abort:
+            err_console.print("interrupted")
+            sys.exit(130)
+        sys.exit(rv if isinstance(rv, int) else 0)
+
+    def _where(self, exc, args) -> str:
+        """The command an error is about: its context's, else the command named first."""
+        if exc.ctx is not None and exc.ctx.command is not self:
+            return exc.ctx.command_path
+        first = next((a for a in args if not a.startswith("-")), None)
+        return f"chatmpc {first}" if first in self.commands else "chatmpc"
+
+
 app = typer.Typer(
+    cls=_OneLineErrors,
     name="chatmpc",
     help="ChatMPC: personalize an MPC-CBF robot controller through plain-language chat.",
     no_args_is_help=True,
