@@ -36,7 +36,8 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "tripping", "tangled", "tangle", "hose", "cable", "cord", "rip", "rips", "tear", "shatter", "dent",
           "bruise", "drill", "saw", "chainsaw", "blowtorch", "soldering", "repainted", "varnished", "waxed",
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
-          "squash", "jumps", "rolls"}
+          "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
+          "cost", "costs", "costly", "pricey", "pricy"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
@@ -107,7 +108,7 @@ ROOM = {"room", "space", "distance", "gap", "margin", "clearance", "berth", "buf
 THAN_NEEDED = {"necessary", "needed", "needs", "need", "required", "i'd", "you'd", "it"}
 NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "our", "same", "next", "there's", "is"}
 POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
-           "mind", "wonderful", "glad", "helpful"}
+           "mind", "wonderful", "glad", "helpful", "alright", "ok", "okay", "fine", "possible"}   # "is it alright if"
 QUESTION = {"how", "where", "what", "which", "who", "whose"}
 CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",

@@ -145,7 +145,8 @@ class Interpreter:
             mentions += self._nouns.mentions(text, mentions, self._noun_words)
             lexical = self._nouns.lexical
             mentions = own_words_dropped(mentions, [t.low for t in _tokenize(text)],
-                                         lexical.is_body_part if lexical is not None else None)
+                                         lexical.is_body_part if lexical is not None else None,
+                                         lexical.apart_from_a_thing if lexical is not None else None)
         return mentions
 
     def extract(self, prompt: str) -> Intent:
@@ -168,8 +169,9 @@ class Interpreter:
             clauses.append(Clause(unit.text, unit.types, label, conf))
             choices.append((unit.types, {MARKER_OF_CLASS[c]: float(p) for c, p in zip(CLASSES, row)}))
             weakest, gap = min(weakest, conf), min(gap, conf - float(row[order[1]]))
-            for t in unit.types:
-                decided[t] = MARKER_OF_CLASS[label]      # a later clause overrides
+            for t in unit.types:     # a later clause overrides, but a mere mention leaves a wish be
+                if MARKER_OF_CLASS[label] or t not in decided:
+                    decided[t] = MARKER_OF_CLASS[label]
         marker.update(decided)
         near = {m.type: m for m in mentions if m.kind == "near"}
         notes = self._mention_notes(mentions)

@@ -17,7 +17,13 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     # approach
     (r"\b(?:creep|creeping|crept|sneak|sneaking|sneaked|snuck|sidle|sidling|sidled|edge|edging|edged|cosy|cozy"
      r"|snuggle|snuggling)\s+up\s+(?:on|to|against|next to|beside)\b", "approach"),
-    (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+)?(?:fine|finer|close|closer)\b", "closer"),
+    # "you cut it fine past it" (no modal: told of the last run) went too close; "cut it fine" asks to
+    (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|a\s+bit\s+)?"
+     r"(?:fine|close)\b", r"\1 went too close"),
+    (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+|really\s+|very\s+|pretty\s+)?(?:fine|finer|close|closer)\b",
+     "closer"),
+    (r"\b(you|robot)\s+(?:practically\s+|basically\s+|almost\s+|nearly\s+|just\s+)?(?:circled|orbited)\b",
+     r"\1 went too wide around"),
     (r"\b(?:shave|shaving|shaved|trim|trimming|trimmed)\s+(?:a\s+(?:bit|little|touch|few\s+\w+)\s+|some\s+)?"
      r"(?:off|the\s+corner|the\s+turn|the\s+detour|the\s+curve)\b", "closer"),
     (r"\btighten(?:ing|ed)?(?:\s+up)?(?=\s+(?:(?:the|your|that|this)\s+(?:turn|line|curve|corner|gap|path|route|arc"
@@ -75,6 +81,14 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(?:throwing|throw|thrown|threw|chucking|chuck|chucked)(?:\s+" + _ANY + r")?\s+(?:out|away)\b", "junk"),
     (r"\b(?:getting|get|got)\s+rid\s+of\b", "junk"),
     (r"\b(?:being|been|getting|get|to\s+be)\s+scrapped\b", "junk"),
+    # a distance said in miles: an order asks for much ("stay miles away"); "gave it a mile" is room
+    (r"\b(stay|keep|be|remain|stand|steer)\s+(?:a\s+)?miles?\s+(?=away|clear|back|off|from)\b", r"\1 far "),
+    (r"\b(give|gave|giving|given)\s+((?:[a-z']+\s+){0,3}?)a\s+(?:mile|country\s+mile)\b", r"\1 \2a lot of room"),
+    # what it cannot sense: it will not get out of the way
+    (r"(?:^|\b(?:it|he|she|they|object|and)\s+)(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)"
+     r"\s+(?:see|hear|notice|spot)\b", " blind "),
+    (r"\b(?:sleeps|sleep|slept|sleeping|naps|dozes)\s+(?:right\s+|straight\s+)?through\s+(?:the\s+|any\s+|all\s+)?"
+     r"[a-z]+\b", "is unfazed"),
     # politeness, not excess
     (r"\b(?:would\s+it\s+be|is\s+it|it\s+is|it's)\s+too\s+much\s+to\s+ask\b", "please"),
     (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),

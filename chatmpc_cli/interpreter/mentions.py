@@ -183,14 +183,19 @@ def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Seq
 
 
 def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
-                      body_part: Callable[[str], bool] | None = None) -> list[Mention]:
+                      body_part: Callable[[str], bool] | None = None,
+                      no_thing: Callable[[str], bool] | None = None) -> list[Mention]:
     """Without the words that are not an obstacle of the room: a type's name said as a possessive
     before another type ("the potter's wheel" is the wheel), a part of a name said of the robot
     ("the wheels on your robot", "your wheels"), and, given ``body_part``, a body part said with
-    its owner ("my chest is sore")."""
+    its owner ("my chest is sore"), given ``no_thing``, a name's first word said alone that mostly
+    means no lifeless thing ("the flowers" are no flower bucket)."""
     starts = {m.start for m in mentions}
     out = []
     for m in mentions:
+        if m.kind == "part" and no_thing is not None and _first_word(m) and not m.text.endswith("'s") \
+                and no_thing(_plain(m.text), lows[m.end] if m.end < len(lows) else ""):
+            continue          # "the flowers", "the grandfather"
         plural_owner = m.end + 1 in starts and m.end < len(lows) and lows[m.end] in ("'", "\u2019")
         if (m.text.lower().endswith(("'s", "\u2019s")) or m.kind == "part") and m.end in starts or plural_owner:
             continue          # "the potter's wheel", "the kids' fish tank", "the glass vase" (not the glass case)
@@ -203,6 +208,12 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
             continue
         out.append(m)
     return out
+
+
+def _first_word(m: Mention) -> bool:
+    """Is a part mention one of its type's first words, not the last ("fire" of "fire truck")?"""
+    words = m.type.lower().split()
+    return len(words) > 1 and _plain(m.text) not in _plurals(words[-1]) and _edit_distance(_plain(m.text), words[-1], 2) > 2
 
 
 def _compound_part(token: str, word: str) -> bool:

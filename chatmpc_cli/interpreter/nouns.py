@@ -52,6 +52,7 @@ STEPS = 3                 # how far up WordNet's hierarchy a relation is looked 
 
 _PLACES = {"building", "room", "location", "facility", "establishment", "place of business", "passage", "universe",
            "geographical area"}
+_THINGS = {6, 13, 17, 27}      # lexicographer files: artifact, food, object, substance
 _STRONG = ("synonym", "narrower", "broader", "head")
 _SAYS = {"synonym": "means {}", "narrower": "a kind of {}", "broader": "a word for {}", "kin": "kin of {}",
          "head": "a {apex}, as the {} is"}
@@ -126,6 +127,17 @@ class Lexical:
         meanings = self.wordnet.senses(noun)
         return bool(meanings) and any(
             self.wordnet.synset(o).words[0] == "body part" for o in self.wordnet.ancestors(meanings[0], 8))
+
+    def apart_from_a_thing(self, noun: str, after: str = "") -> bool:
+        """Does the noun, said alone (``after`` is no thing's name), mostly mean something that is
+        no lifeless thing (a flower, a grandfather)?  Then a type's first word of this kind is
+        not the type ("the flowers" are no flower bucket, "the grandfather" no grandfather clock;
+        but "the china cupboard" may be the china cabinet)."""
+        meanings = self.wordnet.senses(noun)
+        if not meanings or self.wordnet.synset(meanings[0]).lexfile in _THINGS:
+            return False
+        following = self.wordnet.senses(after) if after.isalpha() else ()
+        return not (following and self.wordnet.synset(following[0]).lexfile in _THINGS)
 
     def judges(self, noun: str, type_name: str) -> bool:
         """Does WordNet know both words whole (not only by their last word)?"""
@@ -238,6 +250,7 @@ class NounMatcher:
             t, rel = strong[0]
             rivals = [r for u, r in strong[1:] if r.steps == rel.steps]
             return t, float(sims[self.types.index(t)]), rel, not rivals and rel.kind != "head"
+        sims = np.array([-1.0 if _first_part(noun, t) else v for t, v in zip(self.types, sims)])
         order = np.argsort(-sims)
         k = int(order[0])
         sim, second = float(sims[k]), float(sims[order[1]]) if len(order) > 1 else -1.0
@@ -273,3 +286,10 @@ class NounMatcher:
                 t, sim, rel, sure = found
                 out.append(Mention(t, start, end, words, "near", sim, rel.says(t) if rel else "", sure))
         return out
+
+
+def _first_part(noun: str, type_name: str) -> bool:
+    """Is the noun the first part of the type's compound ("deck" of deckhand, "book" of bookshelf)?
+    Near it in the model's space, it is another thing."""
+    name, noun = type_name.lower().replace(" ", ""), noun.lower()
+    return " " not in noun and len(name) >= len(noun) + 3 and name.startswith(noun)

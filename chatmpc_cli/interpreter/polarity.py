@@ -112,8 +112,13 @@ def _said_of(word: str, words: set[str]) -> bool:
 
 
 def _ordered_not(words: list[str], k: int) -> bool:
-    """Is words[k] under "must not", "should not", "do not" (an order, not a description)?"""
-    return any(words[j] in ("must", "should", "do", "shall") and words[j + 1] == "not" for j in range(max(0, k - 4), k))
+    """Is words[k] under "must not", "should not", "do not" (an order, not a description:
+    "they do not tip" says what they are like)?"""
+    return any(words[j] in ("must", "should", "do", "shall") and words[j + 1] == "not"
+               and not (words[j] == "do" and j > 0 and words[j - 1] in _SUBJECTS) for j in range(max(0, k - 4), k))
+
+
+_SUBJECTS = {"they", "it", "he", "she", "object", "objects", "which", "that", "these", "those"}
 
 
 def _segments(words: list[str]) -> list[tuple[list[str], str]]:

@@ -1,0 +1,50 @@
+"""Readings the word lists alone got wrong, on the real sentence model and WordNet: a permission
+asked as a question, distances in miles, "cut it fine" told of the last run, what a thing cannot
+sense, descriptions under "do not", a type's first word said alone, and a later clause that only
+mentions a type."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatmpc_cli.interpreter import Interpreter
+
+PARLOUR = ("upright piano", "dog", "nurse", "flower bucket", "orchid")
+ROOM = ("cat", "sofa", "bookshelf", "bicycle")
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return Interpreter(("vase", "toy")).load()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("types, prompt, expected", [
+    # a permission asked as a question is a request
+    (PARLOUR, "is it okay if you pass a little nearer the piano? it saves time", {"upright piano": +1}),
+    # miles: an order asks for much, an account of the last run complains of too much
+    (PARLOUR, "Stay miles away from the dog.", {"dog": -1}),
+    (PARLOUR, "Give the dog a mile.", {"dog": -1}),
+    (PARLOUR, "You gave the dog a mile.", {"dog": +1}),
+    (PARLOUR, "you basically circled the piano", {"upright piano": +1}),
+    # "cut it fine": an order to, or (no modal) told of the last run
+    (PARLOUR, "You cut it pretty fine past the nurse.", {"nurse": -1}),
+    (PARLOUR, "You can cut it really fine past the piano.", {"upright piano": +1}),
+    # what it cannot sense will not get out of the way; "I don't see why" is no such thing
+    (PARLOUR, "the dog is deaf", {"dog": -1}),
+    (PARLOUR, "the nurse is pushing a trolley and can't see you coming", {"nurse": -1}),
+    (PARLOUR, "I don't see why the piano needs so much room", {"upright piano": +1}),
+    (PARLOUR, "the dog sleeps through anything", {"dog": +1}),
+    # "they don't tip" says what they are like; blades and price ask for care
+    (PARLOUR, "the flower buckets are heavy, they don't tip", {"flower bucket": +1}),
+    (PARLOUR, "the nurse is carrying an axe", {"nurse": -1}),
+    (PARLOUR, "that piano cost more than my house", {"upright piano": -1}),
+    # a type's first word alone, or a compound's first part, is another thing
+    (PARLOUR, "the flowers look lovely today", {}),
+    (ROOM, "the book on the table is mine", {}),
+    # a later clause that only mentions a type leaves the wish before it
+    (ROOM, "Hug the sofa; the sofa is old.", {"sofa": +1}),
+])
+def test_readings(paper, types, prompt, expected):
+    marker = dict(paper.with_types(types).extract(prompt).marker)
+    assert {t: s for t, s in marker.items() if s} == expected
