@@ -40,17 +40,20 @@ class ThetaChanges:
         self._autosave()
         return Change(entry, tuple(notes))
 
-    def prompt(self, prompt: str, confirm: Callable[[str], bool] | None = None) -> Change:
+    def prompt(self, prompt: str, confirm: Callable[[str], bool | None] | None = None) -> Change:
         """f_int then f_up: read one sentence and update theta and the updater's state
         (raises the interpreter's PromptError).
 
         An unsure reading (its ``question`` set, e.g. "Keep further from the
-        aquarium?") is applied only when ``confirm(question)`` answers yes; on no,
-        or with no ``confirm``, theta stays and the note says why."""
+        aquarium?") is applied only when ``confirm(question)`` answers yes (True); on
+        no (False), no answer (None: another line, Ctrl-C) or with no ``confirm``,
+        theta stays and the note says why."""
         intent = self.interpreter().extract(prompt)
         marker, ask, unapplied = dict(intent.marker), getattr(intent, "question", None), None
-        if ask is not None and (confirm is None or not confirm(ask)):
-            unapplied = f"unsure, and not confirmed ({ask})" if confirm is None else f"answered no to: {ask}"
+        answer = confirm(ask) if ask is not None and confirm is not None else None
+        if ask is not None and answer is not True:
+            unapplied = (f"unsure, and not confirmed ({ask})" if confirm is None else
+                         f"answered no to: {ask}" if answer is False else f"not answered: {ask}")
             marker = {t: 0 for t in marker}
         after, state, notes = self.updater.update(self.gamma, marker, self.update_constants, self.update_state,
                                                   feedback=feedback(self.current_trials, self.gamma))

@@ -153,9 +153,10 @@ class Chat(SlashCommands):
         self.say(f"  marker {chat_text.format_marker(change.marker)}{note}")
         self.after_change(change)
 
-    def confirm(self, question: str) -> bool:
+    def confirm(self, question: str) -> bool | None:
         """Ask an unsure reading back ("Keep further from the aquarium? [y/N]"); one line
-        from the same reader as the prompts, yes only on y or yes."""
+        from the same reader as the prompts: True on y or yes, False on n, no or an empty
+        line, None when the line is no answer (a sentence, a command, Ctrl-C, end of input)."""
         self.say("  " + shown(f"{question} [y/N]", 400))
         try:
             answer = next(self._lines)
@@ -171,7 +172,8 @@ class Chat(SlashCommands):
             # and the line is handled as if typed at the prompt, not lost
             self.say("  (not a yes or no: not applied; your line is read as the next prompt)", style="dim")
             self._pushed.append(answer)
-        return word in ("y", "yes")
+            return None
+        return None if answer is None else word in ("y", "yes")
 
     # ------------------------------------------------------------------- loop
 

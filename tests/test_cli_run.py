@@ -201,13 +201,13 @@ def test_a_run_that_enters_a_margin_says_so_and_fails_when_strict(tmp_path):
     assert strict.returncode == 1 and "inside a margin" in strict.stderr and "Traceback" not in strict.stderr
 
 
-@pytest.mark.parametrize("command", [[], ["run"], ["chat"], ["replay"], ["interpret"]])
+@pytest.mark.parametrize("command", [[], ["run"], ["chat"], ["replay"], ["interpret"], ["study"]])
 def test_help_shows_no_type_placeholders_and_one_spelling_of_theta(command):
     result, output = invoke(*command, "--help")
     assert result.exit_code == 0, output
-    for placeholder in ("<bool>", "<str>", "<path>", "<list[str]>", "{", "theta", "Theta"):
+    for placeholder in ("<bool>", "<str>", "<path>", "<int>", "<float>", "<list[str]>", "{", "theta", "Theta"):
         assert placeholder not in output, (placeholder, output)
-    if command and command[0] != "run":
+    if command and command[0] not in ("run", "study"):
         assert "θ" in output
 
 

@@ -296,7 +296,8 @@ def test_the_chat_asks_one_line_and_applies_only_on_yes(room, answer, applied):
     shown = console.export_text()
     assert "Come closer to the bookshelf (your 'bookcase')? [y/N]" in shown
     assert (s.theta["bookshelf"] > 0.4) is applied
-    assert len([h for h in s.history if h.kind == "prompt"]) == 1     # the answer is not a prompt
+    (prompt,) = [h for h in s.history if h.kind == "prompt"]           # the answer is not a prompt
+    assert ("answered no to" in prompt.note) is not applied
 
 
 @pytest.mark.slow
@@ -306,7 +307,7 @@ def test_a_sentence_typed_where_the_answer_waits_is_read_as_the_next_prompt(room
     console = Console(record=True, width=200)
     Chat(s, console, echo=True).run(iter([UNSURE, "Keep away from the bike.", "/gamma"]))
     unsure, sure = [h for h in s.history if h.kind == "prompt"]
-    assert not unsure.changed and "not applied" in unsure.note
+    assert not unsure.changed and "not applied: not answered" in unsure.note and "answered no" not in unsure.note
     assert sure.prompt == "Keep away from the bike." and sure.gamma_after["bicycle"] < sure.gamma_before["bicycle"]
     assert "read as the next prompt" in console.export_text()
 

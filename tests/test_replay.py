@@ -121,3 +121,29 @@ def test_an_output_folder_that_is_a_file_is_refused_up_front(tmp_path):
     blocker = write(tmp_path, "out", b"a file")
     result, text = invoke("replay", prompts, "--env", "A", "--out", blocker)
     assert result.exit_code == 2 and "is a regular file, not a folder" in text and blocker.read_bytes() == b"a file"
+
+
+def test_ctrl_c_while_the_pictures_are_drawn_keeps_the_trials_for_resume(tmp_path, monkeypatch):
+    """The trials are done and kept; a Ctrl-C while the pictures are drawn says so, and --resume
+    draws them."""
+    from typer.testing import CliRunner
+
+    from chatmpc_cli.cli import app
+    from chatmpc_cli.session import Session
+
+    prompts = tmp_path / "p.txt"
+    prompts.write_text("/set vase=0.2\n", encoding="utf-8")
+    args = ["replay", str(prompts), "--env", "A", "--out", str(tmp_path / "out")]
+
+    def ctrl_c(self, key):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(Session, "draw_pictures", ctrl_c)
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 130, result.output
+    assert "interrupted after 2 finished trials" in result.stderr and "--resume" in result.stderr
+    assert not (tmp_path / "out" / "report.md").exists()
+    monkeypatch.undo()
+    again = CliRunner().invoke(app, args + ["--resume"])
+    assert again.exit_code == 0, again.output
+    assert (tmp_path / "out" / "report.md").is_file()

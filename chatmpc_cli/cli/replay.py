@@ -67,9 +67,9 @@ def replay(
     try:
         for i, e in enumerate(environments):
             run.environment(i, e, interpreter, theta0, load_environment)
+        run.finish()                # a Ctrl-C while the pictures are drawn keeps the trials too
     except KeyboardInterrupt:
         run.interrupted()
-    run.finish()
 
 
 def _read_lines(prompts: Path):

@@ -27,6 +27,7 @@ class ReplayRun:
         self.prompts, self.profile, self.progress, self.say = prompts, profile, progress, say
         self.sessions: list = []
         self.steps: list[list] = []
+        self.finished = False
 
     @property
     def total(self) -> int:
@@ -82,6 +83,8 @@ class ReplayRun:
     def interrupted(self) -> None:
         from ..terminal import shown
 
+        if self.finished:                           # all written and said already
+            raise typer.Exit(130)
         self.progress.close()
         try:                                        # what the progress file keeps, restored trials included
             done = self.progress.path.read_text(encoding="utf-8").count("\n") - 1
@@ -125,6 +128,7 @@ class ReplayRun:
             self.progress.close()
             fail(f"cannot write the results ({exc}); the trials are kept in {self.progress.path}", code=1)
         self.progress.remove()
+        self.finished = True
         for run in pictures.values():
             for drawn in run.values():
                 for kind, path in drawn.items():

@@ -9,28 +9,28 @@ from typing import List, Optional
 import typer
 
 from ..terminal import shown
-from .common import DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, err_console, fail, load_env, report_console, \
+from .common import ENV_METAVAR, DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, err_console, fail, load_env, report_console, \
     to_stdout
 
 
 def study(
-    env: Optional[List[str]] = typer.Option(None, "--env", "-e", help="Environment (A, B or a YAML file); repeatable. "
+    env: Optional[List[str]] = typer.Option(None, "--env", "-e", metavar=ENV_METAVAR, help="Environment (A, B or a YAML file); repeatable. "
                                             "Default A unless --random is given."),
-    random: int = typer.Option(0, "--random", help="Also this many seeded random environments."),
-    users: int = typer.Option(20, "--users", "-n", help="Simulated users; user i lives in environment i mod E."),
-    update: Optional[List[str]] = typer.Option(None, "--update", help="Updater to compare (paper, additive, "
+    random: int = typer.Option(0, "--random", metavar="N", help="Also this many seeded random environments."),
+    users: int = typer.Option(20, "--users", "-n", metavar="N", help="Simulated users; user i lives in environment i mod E."),
+    update: Optional[List[str]] = typer.Option(None, "--update", metavar="NAME", help="Updater to compare (paper, additive, "
                                                "adaptive); repeatable. Default: paper and adaptive."),
-    update_constant: Optional[float] = typer.Option(None, "--update-constant", help=UPDATE_CONSTANT_HELP),
-    budget: int = typer.Option(8, "--budget", help="Prompts a user types at most before giving up."),
-    seed: int = typer.Option(0, "--seed", help="The same seed gives the same study, however many workers run it."),
-    out: Path = typer.Option(DEFAULT_OUT / "study", "--out", "-o", help="Folder for the users, report and plots."),
-    json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the summary and every user as JSON "
+    update_constant: Optional[float] = typer.Option(None, "--update-constant", metavar="D", help=UPDATE_CONSTANT_HELP),
+    budget: int = typer.Option(8, "--budget", metavar="N", help="Prompts a user types at most before giving up."),
+    seed: int = typer.Option(0, "--seed", metavar="N", help="The same seed gives the same study, however many workers run it."),
+    out: Path = typer.Option(DEFAULT_OUT / "study", "--out", "-o", metavar="DIR", help="Folder for the users, report and plots."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the summary and every user as JSON "
                                               "('-': standard output, the rest to standard error)."),
     oracle: bool = typer.Option(False, "--oracle", help="Read each sentence as its true marker (no interpreter)."),
-    workers: Optional[int] = typer.Option(None, "--workers", "-w", help="Start a local Dask cluster of N processes."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Run on the Dask cluster at tcp://HOST:PORT."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-w", metavar="N", help="Start a local Dask cluster of N processes."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run on the Dask cluster at tcp://HOST:PORT."),
     resume: bool = typer.Option(False, "--resume", help="Continue the study in --out, running only missing users."),
-    model: Optional[str] = typer.Option(None, "--model", "-m", help=MODEL_HELP),
+    model: Optional[str] = typer.Option(None, "--model", "-m", metavar="NAME|FOLDER", help=MODEL_HELP),
 ) -> None:
     """Run simulated users through the loop with each updater; write a report, plots and JSON.
 
