@@ -344,21 +344,22 @@ def read_set(name):
 # test3 96.0 %, 3 reversed, 1.8 % asked; test4 (written after test3 was read) 93.3 %, 6 reversed, 2.5 %
 # asked; test5 91.9 %, 9, 2.7 %; test6 94.2 %, 3, 3.5 % (and 96.5 %, 3, 3.5 % after test5's fixes, unread);
 # test7 (after test5 and test6 were read) 94.2 %, 6, 3.5 %; test8 (after test7 and a review were read)
-# 92.3 %, 7, 3.1 %; test9 (after test8 was read) 90.8 %, 9, 1.9 %. All have been seen since, so meeting
-# the target on them proves nothing; a new held-out set will.
+# 92.3 %, 7, 3.1 %; test9 (after test8 was read) 90.8 %, 9, 1.9 %; test10 (after test9 was read) 93.8 %,
+# 5, 2.7 %. All have been seen since, so meeting the target on them proves nothing; a new held-out set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
     ("dev2", 0.96, 3, 0.05),          # measured 97.4 %, 2, 3.7 %
-    ("test", 0.965, 2, 0.05),         # measured 97.6 %, 1, 2.0 %
-    ("test2", 0.965, 3, 0.05),        # measured 98.1 %, 2, 2.6 %
-    ("test3", 0.965, 2, 0.05),        # measured 98.2 %, 1, 1.2 %
-    ("test4", 0.965, 1, 0.05),        # measured 97.9 %, 0, 2.9 %
+    ("test", 0.965, 2, 0.05),         # measured 97.6 %, 1, 2.4 %
+    ("test2", 0.965, 3, 0.05),        # measured 98.1 %, 2, 3.0 %
+    ("test3", 0.965, 2, 0.05),        # measured 98.2 %, 1, 1.8 %
+    ("test4", 0.965, 1, 0.05),        # measured 98.3 %, 0, 3.3 %
     ("test5", 0.97, 2, 0.05),         # measured 98.5 %, 1, 1.9 %
-    ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 2.7 %
+    ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 3.1 %
     ("test7", 0.955, 3, 0.05),        # measured 96.9 %, 2, 2.7 %
     ("test8", 0.93, 5, 0.05),         # measured 94.2 %, 4, 3.5 %
     ("test9", 0.95, 1, 0.05),         # measured 96.2 %, 0, 1.2 %
+    ("test10", 0.955, 1, 0.05),       # measured 96.5 %, 0, 3.1 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

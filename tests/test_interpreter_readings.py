@@ -10,6 +10,7 @@ import pytest
 from chatmpc_cli.interpreter import Interpreter
 
 PARLOUR = ("upright piano", "dog", "nurse", "flower bucket", "orchid")
+YARD = ("child", "crate", "gardener", "goat")
 ROOM = ("cat", "sofa", "bookshelf", "bicycle")
 
 
@@ -44,7 +45,23 @@ def paper():
     (ROOM, "the book on the table is mine", {}),
     # a later clause that only mentions a type leaves the wish before it
     (ROOM, "Hug the sofa; the sofa is old.", {"sofa": +1}),
+    # what may dash into the path, what no push moves, trust, "what's with", soft contents
+    (YARD, "the child might dash out in front of you", {"child": -1}),
+    (YARD, "that crate weighs a tonne, you couldn't tip it over if you tried", {"crate": +1}),
+    (YARD, "the gardener trusts the robot", {"gardener": +1}),
+    (YARD, "what's with the enormous detour around the goat?", {"goat": +1}),
+    (YARD, "the crate only has pillows in it", {"crate": +1}),
+    # a word for some person, in a room of one person type, is that type (and asked about)
+    (PARLOUR, "keep away from the gentleman in the corner", {"nurse": -1}),
+    (PARLOUR, "my husband is nervous around the dog", {"dog": -1}),
 ])
 def test_readings(paper, types, prompt, expected):
     marker = dict(paper.with_types(types).extract(prompt).marker)
     assert {t: s for t, s in marker.items() if s} == expected
+
+
+@pytest.mark.slow
+def test_a_word_for_some_person_is_asked_about_not_applied(paper):
+    intent = paper.with_types(PARLOUR).extract("keep away from the gentleman in the corner")
+    assert intent.question is not None and "nurse" in intent.question
+    assert "a kind of person" in intent.note and "similarity" not in intent.note

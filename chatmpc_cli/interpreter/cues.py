@@ -37,7 +37,7 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "bruise", "drill", "saw", "chainsaw", "blowtorch", "soldering", "repainted", "varnished", "waxed",
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
-          "cost", "costs", "costly", "pricey", "pricy"}
+          "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
@@ -50,7 +50,7 @@ STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable",
            "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
            "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered",
            "foam", "padded", "cushioned", "squishy", "inflatable", "styrofoam", "polystyrene", "fake", "dummy",
-           "replica", "cardboard"}
+           "replica", "cardboard", "trusts", "trusting"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",

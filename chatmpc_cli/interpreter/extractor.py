@@ -214,8 +214,9 @@ class Interpreter:
         notes = []
         for m in sorted(mentions, key=lambda m: m.start):
             if m.kind == "near":
-                why = f"WordNet: {m.relation}; " if m.relation else ""
-                notes.append(f"read '{m.text}' as {m.type} ({why}similarity {m.similarity:.2f})")
+                why = [f"WordNet: {m.relation}"] * bool(m.relation) + [f"similarity {m.similarity:.2f}"] * (
+                    m.similarity == m.similarity)         # no similarity (nan) for a kind WordNet names
+                notes.append(f"read '{m.text}' as {m.type} ({'; '.join(why)})")
             elif m.kind in ("typo", "part") or (m.kind == "name" and not m.exact):
                 notes.append(f"read '{m.text}' as {m.type}")
         kinds: dict[str, list[str]] = {}

@@ -89,6 +89,19 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"\s+(?:see|hear|notice|spot)\b", " blind "),
     (r"\b(?:sleeps|sleep|slept|sleeping|naps|dozes)\s+(?:right\s+|straight\s+)?through\s+(?:the\s+|any\s+|all\s+)?"
      r"[a-z]+\b", "is unfazed"),
+    # what no push can move: "you couldn't knock it over if you tried"
+    (r"\b(?:couldn't|could\s+not|wouldn't|would\s+not|can't|cannot)\s+(?:knock|tip|push|topple|move|budge|shift|"
+     r"break|dent)\s+(?:it|him|her|them|that)?\s*(?:over|down)?\s*(?:if\s+you\s+tried|even\s+if\s+you\s+tried)\b",
+     "sturdy"),
+    (r"\b(?:couldn't|could\s+not|wouldn't|would\s+not)\s+(?:knock|tip|topple|budge|shift|dent)\s+"
+     r"(?:it|him|her|them|that)\b(?:\s+(?:over|down))?", "sturdy"),
+    # what may dash into the path: "they could run out in front of you"
+    (r"\b(?:run|runs|dash|dashes|dart|darts|jump|jumps|step|steps|wander|wanders)\s+(?:out\s+)?"
+     r"(?:in\s+front\s+of|into\s+the\s+path\s+of|right\s+into)\s+(?:you|the\s+robot)\b", "unpredictable"),
+    # a complaint asked as "what's with ...": why
+    (r"\bwhat'?s\s+(?:up\s+)?with\b", "why"),
+    # only soft or worthless things inside: "it only has socks in it"
+    (r"\b(?:only|just)\s+(?:has|holds|contains|got)\b(?=[a-z' ]*\bin\s+(?:it|them)\b)", "junk"),
     # politeness, not excess
     (r"\b(?:would\s+it\s+be|is\s+it|it\s+is|it's)\s+too\s+much\s+to\s+ask\b", "please"),
     (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),

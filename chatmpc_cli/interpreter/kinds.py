@@ -28,6 +28,7 @@ _NO_DETERMINER = {"everyone", "everybody", "anyone", "anybody", "livestock", "fu
 _PLURAL = {"animals", "pets", "creatures", "critters", "beasts", "people", "persons", "humans", "folks", "machines",
            "livestock", "furniture", "machinery"}
 _NOT_BETWEEN = {"and", "or", "but", "of", "is", "are", "was", "were", "to", "it", "them", "you", "be", "not"}
+_OWNERS = {"your", "my", "our"}       # "my wife", "your owner": not an obstacle of the room
 _DETERMINERS = {"the", "every", "each", "any", "all", "those", "these", "both", "your", "my", "our", "this", "that"}
 _STEPS = 20            # WordNet steps from a type's meaning up to its kind (a cow is 11 below animal)
 _TYPE_MEANINGS = 2     # a type's first meanings that count ("guinea pig": a test subject, then the animal)
@@ -83,6 +84,22 @@ def _kind_of(wordnet: WordNet, word: str) -> str | None:
     return word if _animal(wordnet) in above or wordnet.senses("person")[0] in above else None
 
 
+def _one_of_its_kind(wordnet: WordNet, word: str, types: Sequence[str]) -> tuple[str, str] | None:
+    """The room's one person (or one animal) type, when the word's first meaning is some person
+    (some animal) that names no kind of its own ("lady", "mountaineer"); else None."""
+    if not word.isalpha() or len(word) < 3 or word in FUNCTION_WORDS:
+        return None
+    senses = wordnet.senses(word)
+    if not senses:
+        return None
+    above = wordnet.ancestors(senses[0], _STEPS)
+    for kind in ("person", "animal"):
+        if wordnet.senses(kind)[0] in above:
+            members = kind_members(wordnet, kind, types)
+            return (members[0], kind) if len(members) == 1 else None
+    return None
+
+
 def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
                   wordnet: WordNet | None) -> list[Mention]:
     """Mentions (kind "kind") for the words of the text that name a kind of obstacle."""
@@ -100,6 +117,12 @@ def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
         if opener is None and tok.low not in _NO_DETERMINER:
             continue
         kind = _kind_of(wordnet, tok.low)
+        if kind is None and opener is not None and tokens[opener].low not in _OWNERS and not _names_a_type(mentions):
+            one = _one_of_its_kind(wordnet, tok.low, types)
+            if one is not None:       # "the lady at the till" in a room whose one person is the cashier: asked
+                out.append(Mention(one[0], opener, k + 1, text[tokens[opener].start:tok.end], "near",
+                                   float("nan"), f"a kind of {one[1]}", False))
+            continue
         if kind is None or tok.low in _NO_DETERMINER and kind == "person" and (said_of_things(
                 [t.low for t in tokens], k, mentions) or _opens(tokens, k) and _names_a_type(mentions)):
             continue          # "the dog barks at everyone", "anyone could trip over the bucket"
