@@ -51,6 +51,17 @@ def paper():
     (YARD, "the gardener trusts the robot", {"gardener": +1}),
     (YARD, "what's with the enormous detour around the goat?", {"goat": +1}),
     (YARD, "the crate only has pillows in it", {"crate": +1}),
+    # room there to be used, indifference, comparisons with "as ... as", yielding, dodging
+    (YARD, "There is lots of space beside the goat, go on and use it", {"goat": +1}),
+    (YARD, "The gardener could not care less how near you pass.", {"gardener": +1}),
+    (YARD, "the crate is happy with a tight squeeze", {"crate": +1}),
+    (YARD, "the goat is not as skittish as it looks", {"goat": +1}),
+    (YARD, "the crate is not so sturdy as it looks", {"crate": -1}),
+    (YARD, "Give way to the child.", {"child": -1}),
+    (YARD, "quit dodging the crate", {"crate": +1}),
+    (YARD, "you stayed miles away from the gardener", {"gardener": +1}),
+    (YARD, "Snuggle up a little cosier to the crate.", {"crate": +1}),
+    (YARD, "Be gentle near the goat and near the child.", {"goat": -1, "child": -1}),
     # a word for some person, in a room of one person type, is that type (and asked about)
     (PARLOUR, "keep away from the gentleman in the corner", {"nurse": -1}),
     (PARLOUR, "my husband is nervous around the dog", {"dog": -1}),

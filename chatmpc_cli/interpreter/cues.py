@@ -15,7 +15,8 @@ AWAY = {
 CLOSER = {
     "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
     "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
-    "closest", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged",
+    "closest", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged", "cosy", "cozy", "cosier",
+    "cozier", "snuggle",
 }
 CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",

@@ -17,6 +17,7 @@ from .embedding import Embedder, load_embedder
 from .examples import CLASSES, MARKER_OF_CLASS, example_words, load_example_sets
 from .kinds import kind_mentions
 from .lexicon import wordnet
+from .idioms import reworded
 from .mentions import Mention, _english_words, find_mentions, own_words_dropped
 from .nouns import NounMatcher
 from .ellipsis import comparative, ellipsis
@@ -92,7 +93,8 @@ class Interpreter:
         assert self._embedder is not None and self._classifier is not None
         if not texts:
             return np.zeros((0, len(CLASSES)))
-        texts = [correct_spelling(t, self._words, _english_words()) for t in texts]
+        # a few idioms said in other words for the heads too ("stop dodging it": "stop avoiding it")
+        texts = [correct_spelling(reworded(t), self._words, _english_words()) for t in texts]
         stripped = [strip_negation(t) for t in texts]
         if self._classifier.token_head is None:
             E = self._embedder.encode([t for t, _ in stripped])

@@ -102,16 +102,40 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\bwhat'?s\s+(?:up\s+)?with\b", "why"),
     # only soft or worthless things inside: "it only has socks in it"
     (r"\b(?:only|just)\s+(?:has|holds|contains|got)\b(?=[a-z' ]*\bin\s+(?:it|them)\b)", "junk"),
+    # room that is there to be used, and minds that do not care: closer is fine
+    (r"\b(?:there'?s|there\s+is|you'?ve\s+got|you\s+have)\s+(?:plenty\s+of|lots\s+of|loads\s+of|heaps\s+of)\s+"
+     r"(?:room|space)\s+(?=next\s+to|beside|by|around|near)", "closer is fine "),
+    (r"\b(fine|okay|ok|happy|alright|good|cool)\s+with\s+(?:a\s+)?(?:close\s+shave|close\s+pass|near\s+miss|tight\s+squeeze)",
+     r"\1 with you passing close"),
+    # "not as delicate as you think": the comparison's "as" is no break of the clause
+    (r"\bnot\s+(?:as|so)\s+([a-z]+)\s+as\b", r"not \1, as"),
+    (r"\b(kept|stayed|went|passed|drove|steered)\s+(?:a\s+)?miles?\s+(?=away|clear|back|off|from|around|round)",
+     r"\1 too far "),
     # politeness, not excess
     (r"\b(?:would\s+it\s+be|is\s+it|it\s+is|it's)\s+too\s+much\s+to\s+ask\b", "please"),
     (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),
 )
+# idioms said in other plain words, which the sentence model reads too (``reworded``)
+_REWORDED: tuple[tuple[str, str], ...] = (
+    (r"\b(stop|quit|stopping|keep|no\s+more)\s+dodging\b", r"\1 avoiding"),   # the robot's dodging, not "he can dodge"
+    (r"\bcould(?:n't|\s+not)\s+care\s+less\b", "does not mind"),
+    (r"\bgive\s+way\s+to\b", "make room for"),
+)
 _COMPILED = tuple((re.compile(p), word) for p, word in _IDIOMS)
+_COMPILED_REWORDED = tuple((re.compile(p, re.IGNORECASE), word) for p, word in _REWORDED)
+
+
+def reworded(text: str) -> str:
+    """The clause with the idioms of ``_REWORDED`` said in other words (its case kept elsewhere)."""
+    text = text.replace("\u2019", "'")
+    for pattern, word in _COMPILED_REWORDED:
+        text = pattern.sub(word, text)
+    return text
 
 
 def plain(text: str) -> str:
     """The lower-case clause with its idioms said as the one word each means."""
-    low = text.lower().replace("\u2019", "'")
+    low = reworded(text).lower()
     for pattern, word in _COMPILED:
         low = pattern.sub(word, low)
     return low
