@@ -128,12 +128,13 @@ def feedback(trials: Sequence, gamma: Mapping[str, float]) -> Feedback:
     before while their gamma did not (another type's gamma changed the route)."""
     if not trials or dict(trials[-1].gamma) != dict(gamma):
         return Feedback()
-    last, drifted = trials[-1], frozenset()
+    last, drifted, moved = trials[-1], frozenset(), {}
     if len(trials) >= 2:
         before, after = trials[-2].episode.min_clearance_by_type(), last.episode.min_clearance_by_type()
         drifted = frozenset(t for t, c in after.items() if t in before and t in trials[-2].gamma
                             and trials[-2].gamma[t] == last.gamma.get(t) and abs(c - before[t]) > TOLERANCE)
-    return Feedback(labels(last.outcome), drifted)
+        moved = {t: g for t, g in trials[-2].gamma.items() if last.gamma.get(t, g) != g}
+    return Feedback(labels(last.outcome), drifted, moved)
 
 
 def of_trials(marker: Mapping[str, int] | None, previous, trial, types: Sequence[str]) -> dict[str, Outcome]:

@@ -118,9 +118,9 @@ def test_replay_records_the_outcome_of_every_prompt(tmp_path):
 
 
 def test_feedback_gives_the_updater_the_labels_and_the_types_another_type_moved():
-    """Between two trials only the vase's gamma changed: the toy's clearance moved with it
-    (drifted), the lamp's moved by less than TOLERANCE; a theta the last trial did not run
-    at gets no feedback."""
+    """Between two trials only the vase's gamma changed (from 0.4): the toy's clearance moved
+    with it (drifted), the lamp's moved by less than TOLERANCE; a theta the last trial did not
+    run at gets no feedback."""
     from types import SimpleNamespace
 
     from chatmpc_cli.interpreter import Feedback
@@ -134,6 +134,6 @@ def test_feedback_gives_the_updater_the_labels_and_the_types_another_type_moved(
     vase = judge({"vase": -1}, {"vase": 0.4}, {"vase": 0.2}, {"vase": 0.3}, {"vase": 0.6})
     after = trial({"vase": 0.2, "toy": 0.4, "lamp": 0.4}, {"vase": 0.6, "toy": 0.7, "lamp": 0.5 + TOLERANCE / 2},
                   vase)
-    assert feedback([before, after], after.gamma) == Feedback({"vase": "as asked"}, frozenset({"toy"}))
-    assert feedback([after], after.gamma) == Feedback({"vase": "as asked"}, frozenset())
+    assert feedback([before, after], after.gamma) == Feedback({"vase": "as asked"}, frozenset({"toy"}), {"vase": 0.4})
+    assert feedback([after], after.gamma) == Feedback({"vase": "as asked"}, frozenset(), {})
     assert feedback([before, after], {**after.gamma, "toy": 0.8}) == Feedback()

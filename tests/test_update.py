@@ -369,3 +369,38 @@ def re_escape(text: str) -> str:
     import re
 
     return re.escape(text)
+
+
+def test_a_type_the_route_moved_remembers_the_type_that_moved_it():
+    """The lamp's step from 0.1 to 0.05 moved the chair's clearance (the chair drifted): the
+    chair remembers the lamp and where it was, and loses its bracket."""
+    state = {"chair": AdaptiveStep(+1, 1.0, 1, 0.2, 0.8)}
+    fb = Feedback({"lamp": "as asked"}, frozenset({"chair"}), {"lamp": 0.1})
+    _, new, _ = get_updater("adaptive").update({"lamp": 0.05, "chair": 0.4}, {"chair": +1}, {"lamp": 2.0, "chair": 2.0},
+                                               state, feedback=fb)
+    assert (new["chair"].route, new["chair"].route_gamma) == ("lamp", 0.1)
+    assert new["chair"].low == 0.4 and new["chair"].high is None       # the old bracket is gone
+
+
+@pytest.mark.parametrize("label", ["no change", "at bound"])
+def test_when_its_own_gamma_moves_it_no_more_the_type_that_moved_it_goes_halfway_back(label):
+    state = {"chair": AdaptiveStep(+1, 1.0, 1, 0.4, None, "lamp", 0.1)}
+    theta0 = {"lamp": 0.05, "chair": 1.0 if label == "at bound" else 0.8}
+    theta, new, notes = get_updater("adaptive").update(theta0, {"chair": +1}, {"lamp": 2.0, "chair": 2.0}, state,
+                                                       feedback=Feedback({"chair": label}))
+    assert theta["lamp"] == pytest.approx(math.sqrt(0.05 * 0.1))
+    assert theta["chair"] >= theta0["chair"]
+    assert any("halfway back to 0.1" in n and "chair's clearance moved with the lamp's gamma" in n for n in notes)
+    again, _, _ = get_updater("adaptive").update(theta0, {"chair": +1}, {"lamp": 2.0, "chair": 2.0}, state,
+                                                 feedback=Feedback({"chair": "as asked"}))
+    assert again["lamp"] == 0.05          # while its own gamma still moves it, nothing else moves
+    asked, _, _ = get_updater("adaptive").update(theta0, {"chair": +1, "lamp": -1}, {"lamp": 2.0, "chair": 2.0}, state,
+                                                 feedback=Feedback({"chair": label}))
+    assert asked["lamp"] < 0.05           # a type the prompt asks about follows its own marker
+
+
+def test_the_route_survives_the_state_s_json():
+    state = {"chair": AdaptiveStep(+1, 0.5, 2, 0.4, None, "lamp", 0.1)}
+    assert state_from_dict(state_to_dict(state)) == state
+    with pytest.raises(ValueError, match="route"):
+        state_from_dict({"chair": {"route": "lamp"}})

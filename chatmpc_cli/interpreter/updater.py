@@ -26,11 +26,15 @@ Three rules, each an :class:`Updater` with a name (``get_updater(name)``):
     a type whose clearance moved while its gamma did not is dropped (it was
     measured on another route); a bisection step that changed nothing, asked
     again the same way, drops the bracket's far side (the flat step reaches
-    past it).  Only the types a prompt asks about move.
+    past it).  Only the types a prompt asks about move, but one: a type whose
+    clearance moved with another type's step (the route changed) remembers
+    that type; when its own gamma then moves it no more ("no change", "at
+    bound") and it is asked about again, that other type's gamma goes halfway
+    back (in log gamma) to where it was, with a note saying so.
 
 Every rule keeps gamma within [gamma_min, gamma_max] (theta.py), and none
 ever moves a gamma against its marker, wherever the gamma starts, nor a gamma
-the marker leaves at 0.
+the marker leaves at 0 (but for the step back above).
 """
 
 from __future__ import annotations
@@ -109,6 +113,8 @@ class AdaptiveStep:
     run: int = 0                   # prompts in the direction of ``last`` in a row
     low: float | None = None       # gamma where +1 was asked: the wish lies above
     high: float | None = None      # gamma where -1 was asked: the wish lies below
+    route: str | None = None       # the type whose last step moved this type's clearance
+    route_gamma: float | None = None   # that type's gamma before that step
 
     def step(self, gamma: float, s: int, d: float, outcome: str | None = None) -> tuple[float, "AdaptiveStep"]:
         """The proposed gamma (before the bounds) once marker ``s`` (non-zero) is asked at
@@ -122,7 +128,7 @@ class AdaptiveStep:
         proposed = math.sqrt(low * high) if low is not None and high is not None else gamma * d ** s
         run = self.run + 1 if self.last == s else 1
         exponent = abs(math.log(proposed / gamma) / math.log(d))
-        return proposed, AdaptiveStep(s, exponent, run, low, high)
+        return proposed, replace(self, last=s, exponent=exponent, run=run, low=low, high=high)
 
     def unbracketed(self) -> "AdaptiveStep":
         return replace(self, low=None, high=None)
@@ -149,7 +155,14 @@ class AdaptiveStep:
             if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf):
                 raise ValueError(f"field '{where}.{name}' must be a positive gamma or null; got {v!r}")
             sides.append(None if v is None else float(v))
-        return cls(int(last), float(exponent), run, *sides)
+        route, route_gamma = data.get("route"), data.get("route_gamma")
+        if (route is None) != (route_gamma is None) or route is not None and not isinstance(route, str):
+            raise ValueError(f"field '{where}.route' must be a type name given with route_gamma, or null")
+        if route_gamma is not None and (isinstance(route_gamma, bool) or not isinstance(route_gamma, (int, float))
+                                        or not 0 < route_gamma < math.inf):
+            raise ValueError(f"field '{where}.route_gamma' must be a positive gamma or null; got {route_gamma!r}")
+        return cls(int(last), float(exponent), run, *sides, route,
+                   None if route_gamma is None else float(route_gamma))
 
 
 UpdateState = Mapping[str, AdaptiveStep]
@@ -157,11 +170,12 @@ UpdateState = Mapping[str, AdaptiveStep]
 
 class Feedback(NamedTuple):
     """What the trial after the last prompt showed (``outcome.feedback``): the outcome label
-    of each type that prompt asked about, and the types whose clearance moved while their
-    gamma did not."""
+    of each type that prompt asked about, the types whose clearance moved while their
+    gamma did not, and the gammas that prompt moved (their values before)."""
 
     outcome: Mapping[str, str] | None = None
     drifted: frozenset = frozenset()
+    moved: Mapping[str, float] | None = None     # the types whose gamma the last prompt moved: gamma before
 
 
 class Update(NamedTuple):
@@ -218,7 +232,7 @@ class AdaptiveUpdater(Updater):
                feedback=None):
         feedback = feedback or Feedback()
         outcome = dict(feedback.outcome or {})
-        state = {t: st.unbracketed() if t in feedback.drifted else st for t, st in (state or {}).items()}
+        state = _rerouted(dict(state or {}), theta, feedback)
         unknown = [t for t in marker if t not in theta]
         if unknown:
             raise ValueError(f"the marker names {unknown[0]!r}, which has no gamma")
@@ -235,7 +249,27 @@ class AdaptiveUpdater(Updater):
             steps[t] = (proposed / gamma) ** s
         new, notes = update_theta(theta, marker, {**dict(update_constant), **steps}, "multiplicative",
                                   gamma_min, gamma_max)
+        for t in theta:
+            st = state.get(t)
+            if marker.get(t) and outcome.get(t) in ("no change", "at bound") and st is not None and \
+                    st.route in theta and not marker.get(st.route) and new[st.route] != st.route_gamma:
+                u, back = st.route, math.sqrt(float(theta[st.route]) * st.route_gamma)
+                new[u] = min(max(back, gamma_min), gamma_max)
+                notes.append(f"{u}: gamma {float(theta[u]):.4g} -> {new[u]:.4g}, halfway back to {st.route_gamma:.4g}: "
+                             f"the {t}'s clearance moved with the {u}'s gamma, not its own")
         return Update(new, new_state, notes)
+
+
+def _rerouted(state: dict, theta: Mapping[str, float], feedback: Feedback) -> dict:
+    """The states once a trial is seen: a type whose clearance moved while its gamma did not
+    loses its bracket (measured on another route) and remembers the type whose step moved
+    it (of the prompt's steps, the largest in log gamma), and that type's gamma before."""
+    moved = {u: g for u, g in (feedback.moved or {}).items() if u in theta and g > 0 and theta[u] != g}
+    cause = max(moved, key=lambda u: abs(math.log(float(theta[u]) / moved[u])), default=None)
+    for t in feedback.drifted:
+        st = state.get(t, AdaptiveStep()).unbracketed()
+        state[t] = replace(st, route=cause, route_gamma=moved.get(cause)) if cause not in (None, t) else st
+    return state
 
 
 UPDATERS: dict[str, Updater] = {u.name: u for u in (PaperUpdater(), AdditiveUpdater(), AdaptiveUpdater())}
