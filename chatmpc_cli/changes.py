@@ -64,7 +64,7 @@ class ThetaChanges:
         self.theta.update(after)
         self.update_state = state
         return self._record("prompt", before, prompt=intent.prompt, marker=marker, note=note,
-                            state_before=state_before)
+                            state_before=state_before, notes=notes)     # the updater's remarks shown apart too
 
     def set_gamma(self, name: str, value: float) -> Change:
         """Set one type's gamma directly (``/set vase=0.3``); the type's case does not matter."""
