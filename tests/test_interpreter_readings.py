@@ -62,6 +62,18 @@ def paper():
     (YARD, "you stayed miles away from the gardener", {"gardener": +1}),
     (YARD, "Snuggle up a little cosier to the crate.", {"crate": +1}),
     (YARD, "Be gentle near the goat and near the child.", {"goat": -1, "child": -1}),
+    # the edges of those rules: what was wished for, not told; "couldn't care less" of other things;
+    # "cosy" is comfort; trust of nobody; the type named in "couldn't knock ... over"; "isn't as"
+    (YARD, "You should have stayed miles away from the goat.", {"goat": -1}),
+    (YARD, "I wish you had kept miles from the gardener", {"gardener": -1}),
+    (YARD, "I couldn't care less about speed, just keep away from the crate", {"crate": -1}),
+    (YARD, "The goat couldn't care less about the robot.", {"goat": +1}),
+    (YARD, "The goat looks cosy in the straw, leave it be", {"goat": -1}),
+    (YARD, "The goat trusts nobody, keep your distance", {"goat": -1}),
+    (YARD, "You couldn't knock the crate over if you tried.", {"crate": +1}),
+    (YARD, "You cut it a touch fine by the goat.", {"goat": -1}),
+    (YARD, "The crate isn't as tough as it looks", {"crate": -1}),
+    (YARD, "The goat can't hear, so it won't get out of the way.", {"goat": -1}),
     # a word for some person, in a room of one person type, is that type (and asked about)
     (PARLOUR, "keep away from the gentleman in the corner", {"nurse": -1}),
     (PARLOUR, "my husband is nervous around the dog", {"dog": -1}),

@@ -15,8 +15,8 @@ AWAY = {
 CLOSER = {
     "close", "closer", "closely", "near", "nearer", "nearby", "tight", "tighter", "tightly", "snug", "snugger",
     "hug", "hugging", "brush", "brushing", "skim", "skimming", "squeeze", "squeezing", "approach", "nearest",
-    "closest", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged", "cosy", "cozy", "cosier",
-    "cozier", "snuggle",
+    "closest", "closing", "nearing", "approaching", "skimmed", "brushed", "hugged", "cosier", "cozier",
+    "snuggle",
 }
 CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "gently", "wary", "mind", "worry",
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
@@ -51,7 +51,7 @@ STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable",
            "tame", "docile", "friendly", "placid", "calm", "mellow", "unflappable", "chilled", "easygoing",
            "glued", "nailed", "cemented", "welded", "riveted", "clamped", "chill", "unfazed", "unbothered",
            "foam", "padded", "cushioned", "squishy", "inflatable", "styrofoam", "polystyrene", "fake", "dummy",
-           "replica", "cardboard", "trusts", "trusting"}
+           "replica", "cardboard"}
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",

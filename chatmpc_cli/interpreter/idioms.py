@@ -18,8 +18,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(?:creep|creeping|crept|sneak|sneaking|sneaked|snuck|sidle|sidling|sidled|edge|edging|edged|cosy|cozy"
      r"|snuggle|snuggling)\s+up\s+(?:on|to|against|next to|beside)\b", "approach"),
     # "you cut it fine past it" (no modal: told of the last run) went too close; "cut it fine" asks to
-    (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|a\s+bit\s+)?"
-     r"(?:fine|close)\b", r"\1 went too close"),
+    (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|"
+     r"a\s+(?:bit|little|touch|tad)\s+)?(?:fine|close)\b", r"\1 went too close"),
     (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+|really\s+|very\s+|pretty\s+)?(?:fine|finer|close|closer)\b",
      "closer"),
     (r"\b(you|robot)\s+(?:practically\s+|basically\s+|almost\s+|nearly\s+|just\s+)?(?:circled|orbited)\b",
@@ -91,26 +91,28 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"[a-z]+\b", "is unfazed"),
     # what no push can move: "you couldn't knock it over if you tried"
     (r"\b(?:couldn't|could\s+not|wouldn't|would\s+not|can't|cannot)\s+(?:knock|tip|push|topple|move|budge|shift|"
-     r"break|dent)\s+(?:it|him|her|them|that)?\s*(?:over|down)?\s*(?:if\s+you\s+tried|even\s+if\s+you\s+tried)\b",
+     r"break|dent)\s+(?:" + _ANY + r")?\s*(?:over|down)?\s*(?:if\s+you\s+tried|even\s+if\s+you\s+tried)\b",
      "sturdy"),
     (r"\b(?:couldn't|could\s+not|wouldn't|would\s+not)\s+(?:knock|tip|topple|budge|shift|dent)\s+"
-     r"(?:it|him|her|them|that)\b(?:\s+(?:over|down))?", "sturdy"),
+     r"(?:" + _ANY + r")\b(?:\s+(?:over|down))?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)", "sturdy"),
     # what may dash into the path: "they could run out in front of you"
     (r"\b(?:run|runs|dash|dashes|dart|darts|jump|jumps|step|steps|wander|wanders)\s+(?:out\s+)?"
      r"(?:in\s+front\s+of|into\s+the\s+path\s+of|right\s+into)\s+(?:you|the\s+robot)\b", "unpredictable"),
     # a complaint asked as "what's with ...": why
     (r"\bwhat'?s\s+(?:up\s+)?with\b", "why"),
     # only soft or worthless things inside: "it only has socks in it"
-    (r"\b(?:only|just)\s+(?:has|holds|contains|got)\b(?=[a-z' ]*\bin\s+(?:it|them)\b)", "junk"),
+    (r"\b(?:only|just)\s+(?:has|holds|contains|got)\b(?=[a-z' ]*\b(?:in|on)\s+(?:it|them)\b)", "junk"),
+    # trust of the robot: used to it ("she trusts it completely"; "trusts nobody" is no such thing)
+    (r"\btrust(?:s|ed|ing)?\s+(?=(?:the\s+robot|robots|it|you|machines)\b)", " tame "),
     # room that is there to be used, and minds that do not care: closer is fine
     (r"\b(?:there'?s|there\s+is|you'?ve\s+got|you\s+have)\s+(?:plenty\s+of|lots\s+of|loads\s+of|heaps\s+of)\s+"
      r"(?:room|space)\s+(?=next\s+to|beside|by|around|near)", "closer is fine "),
     (r"\b(fine|okay|ok|happy|alright|good|cool)\s+with\s+(?:a\s+)?(?:close\s+shave|close\s+pass|near\s+miss|tight\s+squeeze)",
      r"\1 with you passing close"),
     # "not as delicate as you think": the comparison's "as" is no break of the clause
-    (r"\bnot\s+(?:as|so)\s+([a-z]+)\s+as\b", r"not \1, as"),
-    (r"\b(kept|stayed|went|passed|drove|steered)\s+(?:a\s+)?miles?\s+(?=away|clear|back|off|from|around|round)",
-     r"\1 too far "),
+    (r"(\bnot|n't)\s+(?:as|so)\s+([a-z]+)\s+as\b", r"\1 \2, as"),
+    (r"\b(kept|stayed|went|passed|drove|steered|keeping|staying)\s+(?:a\s+)?miles?\s+"
+     r"(?=away|clear|back|off|from|around|round)", r"\1 far "),     # the mood says: told, or "should have"
     # politeness, not excess
     (r"\b(?:would\s+it\s+be|is\s+it|it\s+is|it's)\s+too\s+much\s+to\s+ask\b", "please"),
     (r"\bif\s+it'?s\s+not\s+too\s+much\s+(?:trouble|bother)\b", "please"),
@@ -118,8 +120,17 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
 # idioms said in other plain words, which the sentence model reads too (``reworded``)
 _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(stop|quit|stopping|keep|no\s+more)\s+dodging\b", r"\1 avoiding"),   # the robot's dodging, not "he can dodge"
-    (r"\bcould(?:n't|\s+not)\s+care\s+less\b", "does not mind"),
+    (r"\bcould(?:n't|\s+not)\s+care\s+less\s+(?=how|if|whether|when|where|about\s+(?:the\s+)?(?:robot|robots|you|it|"
+     r"machines|being|distance|gap|space))", "does not mind "),
     (r"\bgive\s+way\s+to\b", "make room for"),
+    # what no push moves ("you couldn't knock the object over if you tried"), what cannot hear or see
+    (r"\b(?:you\s+)?(?:couldn't|could\s+not)\s+(?:knock|tip|topple|budge|shift|move)\s+(the\s+object|it|him|her|them)"
+     r"(?:\s+(?:over|down))?(?:\s+(?:even\s+)?if\s+you\s+tried)?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)",
+     r"\1 is rock solid"),
+    (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\b",
+     r"\1 is deaf"),
+    (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+see\b",
+     r"\1 is blind"),
 )
 _COMPILED = tuple((re.compile(p), word) for p, word in _IDIOMS)
 _COMPILED_REWORDED = tuple((re.compile(p, re.IGNORECASE), word) for p, word in _REWORDED)
