@@ -29,6 +29,13 @@ _PLURAL = {"animals", "pets", "creatures", "critters", "beasts", "people", "pers
            "livestock", "furniture", "machinery"}
 _NOT_BETWEEN = {"and", "or", "but", "of", "is", "are", "was", "were", "to", "it", "them", "you", "be", "not"}
 _OWNERS = {"your", "my", "our"}       # "my wife", "your owner": not an obstacle of the room
+# words WordNet also knows as a noun for some person, said as verbs ("does this place have?"), and the
+# words after a verb that show it is one ("... help the ...")
+_VERBS = {"have", "has", "had", "do", "does", "did", "get", "got", "make", "made", "take", "need", "needs", "want",
+          "like", "look", "looks", "seem", "seems", "use", "run", "runs", "work", "works", "play", "plays", "hold",
+          "keep", "see", "know", "say", "come", "comes", "help", "lead", "leads", "guide", "guides"}
+_OBJECTS = {"a", "an", "the", "any", "some", "to", "you", "it", "me", "them", "him", "her", "this", "that", "my",
+            "your", "our", "their", "his"}
 _DETERMINERS = {"the", "every", "each", "any", "all", "those", "these", "both", "your", "my", "our", "this", "that"}
 _STEPS = 20            # WordNet steps from a type's meaning up to its kind (a cow is 11 below animal)
 _TYPE_MEANINGS = 2     # a type's first meanings that count ("guinea pig": a test subject, then the animal)
@@ -84,10 +91,11 @@ def _kind_of(wordnet: WordNet, word: str) -> str | None:
     return word if _animal(wordnet) in above or wordnet.senses("person")[0] in above else None
 
 
-def _one_of_its_kind(wordnet: WordNet, word: str, types: Sequence[str]) -> tuple[str, str] | None:
+@lru_cache(maxsize=4096)
+def _one_of_its_kind(wordnet: WordNet, word: str, types: tuple[str, ...]) -> tuple[str, str] | None:
     """The room's one person (or one animal) type, when the word's first meaning is some person
     (some animal) that names no kind of its own ("lady", "mountaineer"); else None."""
-    if not word.isalpha() or len(word) < 3 or word in FUNCTION_WORDS:
+    if not word.isalpha() or len(word) < 3 or word in FUNCTION_WORDS or word in _VERBS:
         return None
     senses = wordnet.senses(word)
     if not senses:
@@ -118,7 +126,8 @@ def kind_mentions(text: str, mentions: Sequence[Mention], types: Sequence[str],
             continue
         kind = _kind_of(wordnet, tok.low)
         if kind is None and opener is not None and tokens[opener].low not in _OWNERS and not _names_a_type(mentions):
-            one = _one_of_its_kind(wordnet, tok.low, types)
+            after = tokens[k + 1].low if k + 1 < len(tokens) else ""
+            one = None if after in _OBJECTS else _one_of_its_kind(wordnet, tok.low, tuple(types))
             if one is not None:       # "the lady at the till" in a room whose one person is the cashier: asked
                 out.append(Mention(one[0], opener, k + 1, text[tokens[opener].start:tok.end], "near",
                                    float("nan"), f"a kind of {one[1]}", False))
