@@ -323,7 +323,7 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv",
-        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 11)}}
+        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 13)}}
 
 
 def read_set(name):
@@ -345,7 +345,9 @@ def read_set(name):
 # asked; test5 91.9 %, 9, 2.7 %; test6 94.2 %, 3, 3.5 % (and 96.5 %, 3, 3.5 % after test5's fixes, unread);
 # test7 (after test5 and test6 were read) 94.2 %, 6, 3.5 %; test8 (after test7 and a review were read)
 # 92.3 %, 7, 3.1 %; test9 (after test8 was read) 90.8 %, 9, 1.9 %; test10 (after test9 was read) 93.8 %,
-# 5, 2.7 %. All have been seen since, so meeting the target on them proves nothing; a new held-out set will.
+# 5, 2.7 %; test11 and test12 (written apart, measured together after test10 was read) 98.5 %, 2, 1.5 % and
+# 94.6 %, 3, 3.1 %. All have been seen since, so meeting the target on them proves nothing; a new held-out
+# set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
@@ -360,6 +362,8 @@ def read_set(name):
     ("test8", 0.93, 5, 0.05),         # measured 94.2 %, 4, 3.5 %
     ("test9", 0.95, 1, 0.05),         # measured 96.2 %, 0, 1.2 %
     ("test10", 0.955, 1, 0.05),       # measured 96.5 %, 0, 3.1 %
+    ("test11", 0.975, 1, 0.05),       # measured 99.2 %, 0, 1.5 %
+    ("test12", 0.945, 1, 0.05),       # measured 95.8 %, 0, 2.7 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)
