@@ -23,6 +23,12 @@ _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
 _COORD_LINKS = {"and", "or", "nor", ",", "&"}
+# after "X and the Y", a verb that agrees with Y alone makes Y the subject of a clause of its own
+# ("be careful with the baker and the mixer is fine"), as does a modal after ", and the Y"
+_SINGULAR_VERBS = {"is", "was", "has", "needs", "does", "seems", "looks", "gets", "deserves", "isn't", "wasn't",
+                   "hasn't", "doesn't", "needn't"}
+_MODALS = {"can", "could", "should", "must", "may", "might", "will", "would", "can't", "cannot", "won't",
+           "shouldn't", "wouldn't", "couldn't", "mustn't"}
 _LIST_END = {"", ",", ":", "and", "or", "nor", "&", "as", "too", "both", "all", "please", "alike", "\u2014", "-", ")"}
 _BARE_WORDS = {"the", "a", "an", "both", "my", "your", "our", "his", "her", "its", "their", "this", "that",
                "these", "those", "too", "also", "as", "well", "either", "neither", "nor", "of", "with",
@@ -71,6 +77,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
             after = tokens[e2].low if e2 < len(tokens) else ""
             comma_only = not any(w in _COORD_LINKS - {","} for w in between)
             if comma_only and not (after in _LIST_END or e2 in starts or _HARD.match(after)):
+                continue
+            if _own_subject(tokens, s1, after, "," in between, in_mention):
                 continue
             no_split.update(range(e1, s2))
 
@@ -170,6 +178,20 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
                        for p, s in ((_placeholder_text(text, tokens, s, in_mention, no_split), s) for s in unit) if p)
         out.append(Unit(", ".join(pieces), unit_types, pieces))
     return out, mentions
+
+
+def _own_subject(tokens: list[_Token], first: int, after: str, comma: bool, in_mention: dict[int, Mention]) -> bool:
+    """Is the second of two types joined by "and" the subject of a clause of its own?  Only after
+    a clause with words of its own before the first ("keep away from the baker, and the mixer can
+    be passed closer"; not "both the baker and the mixer need room")."""
+    if after not in _SINGULAR_VERBS and not (comma and after in _MODALS):
+        return False
+    k = first - 1
+    while k >= 0 and not _HARD.match(tokens[k].text):
+        if k not in in_mention and tokens[k].low not in _BARE_WORDS and tokens[k].text not in _SOFT_PUNCT:
+            return True
+        k -= 1
+    return False
 
 
 def _predicates_after_exceptions(segments: list[_Segment], in_mention: dict[int, Mention],

@@ -8,13 +8,26 @@ from .polarity import _words
 
 
 _PLACE = {"near", "by", "past", "beside", "next", "round", "behind", "alongside"}    # "... and near the toy"
+# "..., but the llama does": a verb alone says yes to what the clause before said no to
+_AUXILIARIES = {"does", "do", "did", "is", "are", "was", "were", "can", "could", "will", "would", "should",
+                "has", "have", "had", "must", "may", "might"}
+_NEGATIONS = {"not", "no", "never", "nothing", "none", "neither", "nor"}
 
 
-def ellipsis(text: str) -> str | None:
+def _negated(words: list[str]) -> bool:
+    return any(w in _NEGATIONS or w.endswith("n't") for w in words)
+
+
+def ellipsis(text: str, before: str = "") -> str | None:
     """What a clause that leaves out its verb says of the one before it ("..., the sofa less"):
     "same", "opposite", "less", "more", or None when it is a clause of its own."""
     words = [w for w in _words(text) if w.isalpha() or "'" in w]
     content = [w for w in words if w not in FILLER and w not in EMPHASIS and w not in _PLACE]
+    if content and all(w in ("neither", "nor") or w in _AUXILIARIES for w in content):
+        return "same"        # "..., and neither does the baker", "nor is the mixer"
+    verb_alone = not content and any(w in _AUXILIARIES for w in words)
+    if verb_alone and not set(words) & SAME_AS_BEFORE and _negated(_words(before)):
+        return "opposite"    # "the zookeeper doesn't need much room, but the llama does"
     if not content or all(w in SAME_AS_BEFORE for w in content):
         return "same"        # "..., and from the sofa", "and near the toy", "the cat most of all", "the toy too"
     if all(w in ("less", "fewer") for w in content):

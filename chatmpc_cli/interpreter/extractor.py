@@ -132,7 +132,7 @@ class Interpreter:
                     row = block[int(np.argmax(block[:, _WISH].max(axis=1)))]
             if _only_left_out(units[k].text):
                 row = np.eye(len(CLASSES))[CLASSES.index("none")]
-            how = ellipsis(units[k].text) if k else None
+            how = ellipsis(units[k].text, units[k - 1].text) if k else None
             if how is not None and out:
                 row = _borrowed(out[-1], how, comparative(units[k - 1].text))
             out.append(row)
