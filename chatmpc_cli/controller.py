@@ -29,8 +29,10 @@ A step (see the README's "Controller speed"):
    directions are extrapolated (Anderson acceleration), and near convergence
    Newton's method is tried from the iterate's active rows, which converges
    quadratically where the SCP converges linearly;
-5. violation accounting: when no safe plan exists the rows are softened (exact
-   L1 penalty), and the exact shortfall of the returned plan is reported;
+5. violation accounting: when no plan keeps every rate the rows are softened
+   (exact L1 penalty) with their margin rows (h >= 0) beside them, hard where
+   possible, so the rates give way before the margins; the exact shortfall of
+   the returned plan is reported;
 6. next working set: the rows close to active now, one step earlier.
 """
 
@@ -48,7 +50,7 @@ from .newton import NewtonKKT
 from .plan import VIOLATION_TOLERANCE, Outcome, Plan, safest, shifted, violation
 from .prediction import prediction
 from .refinement import Refinement
-from .subproblem import Anderson, Geometry, wrap
+from .subproblem import MARGIN_PENALTY, Anderson, Geometry, wrap
 from .theta import gamma_problem
 
 __all__ = ["VIOLATION_TOLERANCE", "Controller", "StepResult", "check_gamma"]
@@ -247,9 +249,14 @@ class Controller:
                 if solution is not None:
                     return solution[0], False, directions, rows
         rows = geometry.rows(ri, rj, plain)
-        solution = self.subproblem.solve(x, rows, soft=True)
-        if solution is None:                                 # once more with a solver set up anew
-            solution = self.subproblem.solve(x, rows, soft=True, fresh=True)
+        solution = None
+        for softened in (geometry.with_margin_rows(rows, np.inf),     # the rate gives way, then the margin
+                         geometry.with_margin_rows(rows, MARGIN_PENALTY), rows):
+            solution = self.subproblem.solve(x, softened, soft=True)
+            if solution is None:                             # once more with a solver set up anew
+                solution = self.subproblem.solve(x, softened, soft=True, fresh=True)
+            if solution is not None:
+                break
         if solution is None:
             return None, True, plain, rows
         U, slack = solution

@@ -19,6 +19,16 @@ solution of the subproblem is therefore safe; at a fixed point (p_bar = p) the
 cone's gradient is the true row's, so the plan is a KKT point of the exact
 problem.  Softened, the left side gets a slack under an exact L1 penalty.
 
+A softened row gives way in its rate before its margin: beside each softened
+row goes its margin row, the same row at gamma_j = 1,
+
+    n' (p(k+i+1) - c_j)  >=  R_j            (h_j(p(k+i+1)) >= 0, linearized),
+
+hard where the subproblem allows it, else with a slack that costs
+MARGIN_PENALTY, ten times a rate's.  Where no plan keeps the rate
+(h_j(k+i+1) >= (1 - gamma_j) h_j(k+i)), the one chosen stays out of the margin
+whenever the subproblem can, and enters it as little as it can otherwise.
+
 Rows with i = 0 involve no input (p(k+1) = p(k) + dt v(k)): they are checked,
 not modelled.  A solver takes the measured state and the rows and returns the
 inputs U (N, 2) and the slack per row (or None when it has no solution).
@@ -31,6 +41,9 @@ from dataclasses import dataclass
 import numpy as np
 
 SLACK_PENALTY = 1e5      # exact L1 penalty on the softened rows' slack (cost per metre)
+# the same on a margin row's slack; larger ratios leave Clarabel short of its accuracy
+MARGIN_PENALTY = 1e6
+MARGIN_PENALTY = 1e7     # the same on the margin rows' slack: h >= 0 gives way last
 # Clarabel's default 1e-8 on the duality gap leaves the inputs off by up to 1e-4
 # on flat steps near the goal; 1e-10 gives about 1e-7.  A solve that stops short
 # of it ("almost solved") must still have reached Clarabel's default accuracy.
@@ -51,9 +64,21 @@ class BarrierRows:
     center: np.ndarray                # c_j, (C, 2)
     radius_term: np.ndarray           # sqrt(gamma_j) R_j, (C,)
     sqrt_one_minus_gamma: np.ndarray  # sqrt(1 - gamma_j), (C,)
+    penalty: np.ndarray | None = None # cost per metre of each row's slack when softened, inf: no
+                                      # slack (C,); None: SLACK_PENALTY for every row
 
     def __len__(self) -> int:
         return len(self.step)
+
+    def softened(self) -> np.ndarray:
+        """Which rows get a slack when the subproblem is softened."""
+        return np.ones(len(self.step), bool) if self.penalty is None else np.isfinite(self.penalty)
+
+    def slack_penalty(self) -> np.ndarray:
+        """The cost per metre of the softened rows' slacks, in row order."""
+        if self.penalty is None:
+            return np.full(len(self.step), SLACK_PENALTY)
+        return self.penalty[np.isfinite(self.penalty)]
 
     @classmethod
     def none(cls) -> "BarrierRows":
@@ -101,6 +126,19 @@ class Geometry:
             center=self.centers[rj],
             radius_term=self.radius_term[rj],
             sqrt_one_minus_gamma=self.sqrt_one_minus_gamma[rj],
+        )
+
+    def with_margin_rows(self, rows: BarrierRows, penalty: float) -> BarrierRows:
+        """The rows, then their margin rows (gamma_j = 1: h_j(p(k+i+1)) >= 0) at this slack penalty."""
+        C = len(rows)
+        return BarrierRows(
+            step=np.concatenate([rows.step, rows.step]),
+            obstacle=np.concatenate([rows.obstacle, rows.obstacle]),
+            normal=np.concatenate([rows.normal, rows.normal]),
+            center=np.concatenate([rows.center, rows.center]),
+            radius_term=np.concatenate([rows.radius_term, self.margins[rows.obstacle]]),
+            sqrt_one_minus_gamma=np.concatenate([rows.sqrt_one_minus_gamma, np.zeros(C)]),
+            penalty=np.concatenate([np.full(C, SLACK_PENALTY), np.full(C, penalty)]),
         )
 
     def cone_residual(self, rows: BarrierRows, P: np.ndarray) -> np.ndarray:

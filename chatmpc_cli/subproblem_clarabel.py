@@ -28,7 +28,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .prediction import Prediction
-from .subproblem import CLARABEL_TOLERANCES, SLACK_PENALTY, BarrierRows
+from .subproblem import CLARABEL_TOLERANCES, BarrierRows
 
 KEPT_PATTERNS = 32          # solvers kept, most recently used first
 
@@ -104,32 +104,36 @@ class ClarabelSubproblem:
         self.fixed = (np.array(rows), np.array(cols), np.array(vals, float))
         self.b_box = np.full(4 * N, self.pred.u_max)
 
-    def _row_pattern(self, steps: np.ndarray, soft: bool, first_row: int):
-        """Rows and columns of the barrier cones' entries in A, in the order of _row_values."""
-        C = len(steps)
-        r0 = first_row + 4 * np.arange(C)
+    def _row_pattern(self, rows: BarrierRows, soft: bool, first_row: int):
+        """Rows and columns of the barrier cones' entries in A, in the order of _row_values:
+        four per row, then the slacks of the softened rows."""
+        steps = rows.step
+        r0 = first_row + 4 * np.arange(len(steps))
         p_next, p_now = self._state(steps + 1), self._state(steps)
-        rows, cols = [r0, r0, r0 + 2, r0 + 3], [p_next, p_next + 1, p_now, p_now + 1]
+        r = np.stack([r0, r0, r0 + 2, r0 + 3], 1).ravel()
+        c = np.stack([p_next, p_next + 1, p_now, p_now + 1], 1).ravel()
         if soft:
-            rows.append(r0), cols.append(self.n + np.arange(C))
-        return np.stack(rows, 1).ravel(), np.stack(cols, 1).ravel()
+            slack_rows = r0[rows.softened()]
+            r = np.concatenate([r, slack_rows])
+            c = np.concatenate([c, self.n + np.arange(len(slack_rows))])
+        return r, c
 
     @staticmethod
     def _row_values(rows: BarrierRows, soft: bool):
         """Values of the cones' entries of A (-n', -sqrt(1 - gamma) I, -1 on the slack) and of b."""
         root = rows.sqrt_one_minus_gamma
-        values = [-rows.normal[:, 0], -rows.normal[:, 1], -root, -root]
+        values = np.stack([-rows.normal[:, 0], -rows.normal[:, 1], -root, -root], 1).ravel()
         if soft:
-            values.append(-np.ones(len(root)))
+            values = np.concatenate([values, -np.ones(int(rows.softened().sum()))])
         b = np.empty((len(root), 4))
         b[:, 0] = -np.einsum("rd,rd->r", rows.normal, rows.center)
         b[:, 1] = rows.radius_term
         b[:, 2:] = -root[:, None] * rows.center
-        return np.stack(values, 1).ravel(), b.ravel()
+        return values, b.ravel()
 
-    def _cones(self, C: int, soft: bool) -> list:
+    def _cones(self, C: int, slacks: int) -> list:
         clarabel, N = self._clarabel, self.N
-        cones = [clarabel.ZeroConeT(4 * N), clarabel.NonnegativeConeT(4 * N + (C if soft else 0))]
+        cones = [clarabel.ZeroConeT(4 * N), clarabel.NonnegativeConeT(4 * N + slacks)]
         return cones + [clarabel.SecondOrderConeT(4)] * C
 
     def forget(self) -> None:
@@ -139,12 +143,12 @@ class ClarabelSubproblem:
     # ---------------------------------------------------------------- solving
     def solve(self, x: np.ndarray, rows: BarrierRows, soft: bool = False, fresh: bool = False):
         """(U (N, 2), slack (C,) or None), or None when Clarabel finds no solution."""
-        key = (soft, rows.step.tobytes())
+        key = (soft, rows.step.tobytes(), rows.slack_penalty().tobytes() if soft else b"")
         pattern = None if fresh else self._patterns.pop(key, None)
         values, b_rows = self._row_values(rows, soft)
         b_dynamics = self.pred.A @ x                             # x(k+1) - B u(k) = A x(k)
         if pattern is None:
-            pattern = self._setup(rows.step, soft, values, b_rows, b_dynamics)
+            pattern = self._setup(rows, soft, values, b_rows, b_dynamics)
         else:
             pattern.solver.update(A=(pattern.row_slots, values),
                                   b=(pattern.b_slots, np.concatenate([b_dynamics, b_rows])))
@@ -157,20 +161,21 @@ class ClarabelSubproblem:
         z = np.asarray(solution.x)
         return z[: 2 * self.N].reshape(self.N, 2), (z[self.n :] if soft else None)
 
-    def _setup(self, steps, soft: bool, values, b_rows, b_dynamics) -> "_Pattern":
+    def _setup(self, rows: BarrierRows, soft: bool, values, b_rows, b_dynamics) -> "_Pattern":
         """A Clarabel solver for this pattern, and where the barrier rows' values go in its data.
 
         A is assembled in CSC form directly (entries sorted by column, then row):
         scipy's conversions from triplets cost more than Clarabel's own setup.
         """
-        N, C = self.N, len(steps)
-        n, extra = self.n + (C if soft else 0), (C if soft else 0)
+        N, C = self.N, len(rows)
+        extra = int(rows.softened().sum()) if soft else 0       # one slack per softened row
+        n = self.n + extra
         fr, fc, fv = self.fixed
-        rr, rc = self._row_pattern(steps, soft, 8 * N + extra)
+        rr, rc = self._row_pattern(rows, soft, 8 * N + extra)
         if soft:                                                 # -s <= 0
-            fr = np.concatenate([fr, 8 * N + np.arange(C)])
-            fc = np.concatenate([fc, self.n + np.arange(C)])
-            fv = np.concatenate([fv, -np.ones(C)])
+            fr = np.concatenate([fr, 8 * N + np.arange(extra)])
+            fc = np.concatenate([fc, self.n + np.arange(extra)])
+            fv = np.concatenate([fv, -np.ones(extra)])
         r, c = np.concatenate([fr, rr]), np.concatenate([fc, rc])
         m = 8 * N + extra + 4 * C
         order = np.argsort(c * m + r, kind="stable")             # CSC entry k holds assembly entry order[k]
@@ -181,8 +186,8 @@ class ClarabelSubproblem:
         slots[order] = np.arange(len(order))
         b = np.concatenate([np.zeros(4 * N), self.b_box, np.zeros(extra), b_rows])
         b[:4] = b_dynamics
-        q = np.concatenate([self.q_fixed, np.full(extra, SLACK_PENALTY)])
-        solver = self._clarabel.DefaultSolver(self._cost_matrix(extra), q, A, b, self._cones(C, soft),
+        q = np.concatenate([self.q_fixed, rows.slack_penalty() if soft else np.zeros(0)])
+        solver = self._clarabel.DefaultSolver(self._cost_matrix(extra), q, A, b, self._cones(C, extra),
                                               self.settings[soft])
         b_slots = np.concatenate([np.arange(4), 8 * N + extra + np.arange(4 * C)])
         return _Pattern(solver, slots[len(fv):], b_slots)

@@ -22,6 +22,8 @@ import numpy as np
 from .prediction import Prediction
 from .subproblem import CLARABEL_TOLERANCES, SLACK_PENALTY, BarrierRows
 
+SLACK_CAP = 1e3     # metres: no bound for a softened row's slack in any room; 0 for a hard row
+
 
 class CvxpySubproblem:
     """Condensed DPP models in cvxpy, one per row capacity and softening."""
@@ -66,8 +68,10 @@ class CvxpySubproblem:
             if soft:
                 slack = cp.Variable(C, name="slack")
                 t = t + slack
-                constraints.append(slack >= 0)
-                objective = objective + SLACK_PENALTY * cp.sum(slack)
+                cap = parameters["cap"] = cp.Parameter(C, nonneg=True, name="cap")
+                constraints += [slack >= 0, slack <= cap]             # cap 0: a hard row
+                penalty = parameters["penalty"] = cp.Parameter(C, nonneg=True, name="penalty")
+                objective = objective + penalty @ slack
             z = cp.reshape(Z @ U + zoff, (2, C), order="F")
             constraints.append(cp.SOC(t, cp.vstack([cp.reshape(radius, (1, C), order="F"), z]), axis=0))
             parameters.update(G=G, offset=offset, radius=radius, Z=Z, zoff=zoff)
@@ -78,6 +82,7 @@ class CvxpySubproblem:
         n, N = len(rows), self.N
         free = self.pred.free_positions(x)
         G, offset, radius = np.zeros((C, 2 * N)), np.ones(C), np.zeros(C)
+        cap, penalty = np.full(C, SLACK_CAP), np.full(C, SLACK_PENALTY)
         Z, zoff = np.zeros((C, 2, 2 * N)), np.zeros((C, 2))
         if n:
             i, root = rows.step, rows.sqrt_one_minus_gamma
@@ -86,8 +91,12 @@ class CvxpySubproblem:
             radius[:n] = rows.radius_term
             Z[:n] = root[:, None, None] * self.S_p_u[i - 1]
             zoff[:n] = root[:, None] * (free[i - 1] - rows.center)
+            cap[:n] = np.where(rows.softened(), SLACK_CAP, 0.0)
+            if rows.penalty is not None:
+                penalty[:n] = np.where(rows.softened(), rows.penalty, 0.0)
         return {"linear": self.linear_map @ np.append(x, 1.0), "G": G, "offset": offset, "radius": radius,
-                "Z": Z.reshape(2 * C, 2 * N), "zoff": zoff.reshape(-1)}
+                "Z": Z.reshape(2 * C, 2 * N), "zoff": zoff.reshape(-1), "cap": cap,
+                "penalty": penalty}
 
     def solve(self, x: np.ndarray, rows: BarrierRows, soft: bool = False, fresh: bool = False):
         """(U (N, 2), slack (C,) or None), or None when there is no solution."""

@@ -6,12 +6,15 @@ import json
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
 from chatmpc_cli.cli import app
 from conftest import chatmpc
+
+DATA = Path(__file__).parent / "data"
 
 GOOD = textwrap.dedent(
     """\
@@ -192,9 +195,9 @@ def test_a_run_that_misses_the_goal_says_so_in_red_and_fails_only_when_strict(tm
 
 
 def test_a_run_that_enters_a_margin_says_so_and_fails_when_strict(tmp_path):
-    """At γ_vase = 0.8 and γ_toy = 0.0738 no safe input exists for two states of A: the robot
-    is inside the vase's margin there (h < 0), which the run says, and --strict fails on."""
-    args = ("run", "--env", "A", "--gamma", "vase=0.8", "--gamma", "toy=0.07384130729697497", "--out", tmp_path)
+    """Started head-on at 4 m/s, the robot cannot keep out of the vase's margin: it is inside
+    for two states (h < 0), which the run says, and --strict fails on."""
+    args = ("run", "--env", DATA / "head_on.yaml", "--out", tmp_path)
     relaxed = chatmpc(*args, cwd=tmp_path)
     assert relaxed.returncode == 0 and "inside a margin at 2 states" in relaxed.stderr, relaxed.stderr
     strict = chatmpc(*args, "--strict", cwd=tmp_path)

@@ -56,7 +56,8 @@ def run(
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
     inside = episode.steps_inside_margin
     if inside:
-        err_console.print(f"[bold red]inside a margin[/] at {inside} states (h < 0): no safe input existed there"
+        states = f"{inside} state{'' if inside == 1 else 's'}"
+        err_console.print(f"[bold red]inside a margin[/] at {states} (h < 0): no safe input existed there"
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
     if failed:
         fail("; ".join(failed), code=1)

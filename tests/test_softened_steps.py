@@ -1,0 +1,58 @@
+"""Steps where no plan keeps every barrier rate: the rates give way, the margins do not.
+
+h_j(k+1) >= (1 - gamma_j) h_j(k) with gamma_j near 1 lets the robot close in fast;
+a few steps later braking may not keep the rate, and the rows are softened.  A
+softened row's margin row (h_j >= 0) stays hard where the subproblem allows it and
+costs ten times a rate's slack otherwise, so the robot keeps out of the margin.
+Before margin rows, both episodes below entered a margin at two states.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from chatmpc_cli import subproblem_clarabel
+from chatmpc_cli.controller import Controller
+from chatmpc_cli.environment_file import load_environment
+from chatmpc_cli.episode import run_episode
+from test_controller_reporting import _broken_check
+
+SOFTENED_ROOM = Path(__file__).parent / "data" / "softened.yaml"
+CASES = [
+    ("A", {"vase": 0.8, "toy": 0.0738}),       # a study's user, bisected to this θ
+    (str(SOFTENED_ROOM), {"aquarium": 0.8, "cat": 0.283, "glass table": 0.447}),
+]
+
+
+@pytest.mark.parametrize("env_name, gamma", CASES)
+def test_where_no_rate_can_be_kept_the_robot_stays_out_of_the_margins(env_name, gamma):
+    env = load_environment(env_name)
+    episode = run_episode(env, gamma)
+    assert episode.reached_goal
+    assert episode.steps_inside_margin == 0
+    assert episode.clearance.min() > -1e-6
+
+
+def test_the_rates_do_give_way_in_the_cluttered_room():
+    """The case exercises softened steps (it is not merely avoided)."""
+    episode = run_episode(load_environment(SOFTENED_ROOM), CASES[1][1])
+    assert episode.softened_steps >= 3 and episode.steps_inside_margin == 0
+
+
+def test_the_fallback_path_softens_the_same_way(monkeypatch):
+    env = load_environment(SOFTENED_ROOM)
+    direct = Controller(env)
+    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        fallback = Controller(env)
+    assert fallback.backend == "cvxpy"
+    a = run_episode(env, CASES[1][1], controller=direct)
+    b = run_episode(env, CASES[1][1], controller=fallback)
+    assert a.steps == b.steps and a.softened_steps == b.softened_steps
+    assert np.max(np.abs(a.states - b.states)) < 1e-4
+    assert b.steps_inside_margin == 0
