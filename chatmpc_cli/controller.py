@@ -253,7 +253,7 @@ class Controller:
         for softened in (geometry.with_margin_rows(rows, np.inf),     # the rate gives way, then the margin
                          geometry.with_margin_rows(rows, MARGIN_PENALTY), rows):
             solution = self.subproblem.solve(x, softened, soft=True)
-            if solution is None:                             # once more with a solver set up anew
+            if solution is None and softened.softened().all():   # feasible: once more, a solver set up anew
                 solution = self.subproblem.solve(x, softened, soft=True, fresh=True)
             if solution is not None:
                 break

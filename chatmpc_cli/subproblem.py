@@ -25,7 +25,7 @@ row goes its margin row, the same row at gamma_j = 1,
     n' (p(k+i+1) - c_j)  >=  R_j            (h_j(p(k+i+1)) >= 0, linearized),
 
 hard where the subproblem allows it, else with a slack that costs
-MARGIN_PENALTY, ten times a rate's.  Where no plan keeps the rate
+MARGIN_PENALTY, thirty times a rate's.  Where no plan keeps the rate
 (h_j(k+i+1) >= (1 - gamma_j) h_j(k+i)), the one chosen stays out of the margin
 whenever the subproblem can, and enters it as little as it can otherwise.
 
@@ -41,9 +41,9 @@ from dataclasses import dataclass
 import numpy as np
 
 SLACK_PENALTY = 1e5      # exact L1 penalty on the softened rows' slack (cost per metre)
-# the same on a margin row's slack; larger ratios leave Clarabel short of its accuracy
-MARGIN_PENALTY = 1e6
-MARGIN_PENALTY = 1e7     # the same on the margin rows' slack: h >= 0 gives way last
+# the same on a margin row's slack: at 1e6 one of ten softened episodes of a study still
+# entered a margin, from 3e7 on Clarabel stops short of its accuracy (the plain softening then)
+MARGIN_PENALTY = 3e6
 # Clarabel's default 1e-8 on the duality gap leaves the inputs off by up to 1e-4
 # on flat steps near the goal; 1e-10 gives about 1e-7.  A solve that stops short
 # of it ("almost solved") must still have reached Clarabel's default accuracy.

@@ -142,8 +142,8 @@ class ClarabelSubproblem:
 
     # ---------------------------------------------------------------- solving
     def solve(self, x: np.ndarray, rows: BarrierRows, soft: bool = False, fresh: bool = False):
-        """(U (N, 2), slack (C,) or None), or None when Clarabel finds no solution."""
-        key = (soft, rows.step.tobytes(), rows.slack_penalty().tobytes() if soft else b"")
+        """(U (N, 2), the softened rows' slacks or None), or None when Clarabel finds no solution."""
+        key = (soft, rows.step.tobytes(), rows.penalty.tobytes() if soft and rows.penalty is not None else b"")
         pattern = None if fresh else self._patterns.pop(key, None)
         values, b_rows = self._row_values(rows, soft)
         b_dynamics = self.pred.A @ x                             # x(k+1) - B u(k) = A x(k)

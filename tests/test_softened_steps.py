@@ -3,7 +3,7 @@
 h_j(k+1) >= (1 - gamma_j) h_j(k) with gamma_j near 1 lets the robot close in fast;
 a few steps later braking may not keep the rate, and the rows are softened.  A
 softened row's margin row (h_j >= 0) stays hard where the subproblem allows it and
-costs ten times a rate's slack otherwise, so the robot keeps out of the margin.
+costs thirty times a rate's slack otherwise, so the robot keeps out of the margin.
 Before margin rows, both episodes below entered a margin at two states.
 """
 
