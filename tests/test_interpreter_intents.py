@@ -363,7 +363,7 @@ def read_set(name):
     ("test9", 0.95, 1, 0.05),         # measured 96.2 %, 0, 1.2 %
     ("test10", 0.955, 1, 0.05),       # measured 96.5 %, 0, 3.1 %
     ("test11", 0.975, 1, 0.05),       # measured 99.2 %, 0, 1.5 %
-    ("test12", 0.945, 1, 0.05),       # measured 95.8 %, 0, 2.7 %
+    ("test12", 0.945, 1, 0.05),       # measured 95.4 %, 1, 3.1 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

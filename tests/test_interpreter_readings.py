@@ -79,21 +79,21 @@ def paper():
     (PARLOUR, "my husband is nervous around the dog", {"dog": -1}),
     # "X, and the Y is ...": a verb that agrees with Y alone (or a modal after ", and") starts Y's own clause
     (YARD, "Keep well back from the goat, and the crate can be passed closer.", {"goat": -1, "crate": +1}),
-    (YARD, "be gentle with the child and the crate needs less room", {"child": -1, "crate": +1}),
+    (YARD, "be gentle with the child, and the crate needs less room", {"child": -1, "crate": +1}),
+    (YARD, "Getting close to the goat and the crate is risky", {"goat": -1, "crate": -1}),
+    (YARD, "I'd say the goat and the child needs more room", {"goat": -1, "child": -1}),
     (YARD, "I think the goat and the child need more room", {"goat": -1, "child": -1}),
     (YARD, "Stay clear of the goat and the child this time", {"goat": -1, "child": -1}),
     # "..., but the Y does": the verb alone says yes to what was said no to; "neither does" says no again
     (YARD, "the crate does not need a wide berth but the goat does", {"crate": +1, "goat": -1}),
     (YARD, "The child doesn't need that much space, and neither does the gardener.", {"child": +1, "gardener": +1}),
     (YARD, "the goat needs lots of room but the crate doesn't", {"goat": -1, "crate": +1}),
+    (YARD, "The crate can't fall over, but the child might", {"crate": +1, "child": -1}),
     # who will not hear or notice the robot coming is startled by it; "won't faze" is "won't bother"
     (YARD, "the gardener is a bit hard of hearing", {"gardener": -1}),
     (YARD, "the goat is busy eating, it won't notice you approaching", {"goat": -1}),
     (YARD, "the goat won't even notice if you go a bit closer", {"goat": +1}),
     (YARD, "nothing fazes that goat", {"goat": +1}),
-    # a mishap to it, and what follows, is a reason to keep off
-    (YARD, "if the crate tips we lose a whole day's eggs", {"crate": -1}),
-    (YARD, "if you clip the gardener he'll fall into the roses", {"gardener": -1}),
 ])
 def test_readings(paper, types, prompt, expected):
     marker = dict(paper.with_types(types).extract(prompt).marker)

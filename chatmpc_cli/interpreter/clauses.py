@@ -23,8 +23,9 @@ _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
 _COORD_LINKS = {"and", "or", "nor", ",", "&"}
-# after "X and the Y", a verb that agrees with Y alone makes Y the subject of a clause of its own
-# ("be careful with the baker and the mixer is fine"), as does a modal after ", and the Y"
+# after "X, and the Y", a verb that agrees with Y alone, or a modal, makes Y the subject of a clause
+# of its own ("be careful with the baker, and the mixer is fine"); without the comma the words before
+# may be a subject ("getting close to the kiln and the shelf is dangerous")
 _SINGULAR_VERBS = {"is", "was", "has", "needs", "does", "seems", "looks", "gets", "deserves", "isn't", "wasn't",
                    "hasn't", "doesn't", "needn't"}
 _MODALS = {"can", "could", "should", "must", "may", "might", "will", "would", "can't", "cannot", "won't",
@@ -181,10 +182,10 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
 
 
 def _own_subject(tokens: list[_Token], first: int, after: str, comma: bool, in_mention: dict[int, Mention]) -> bool:
-    """Is the second of two types joined by "and" the subject of a clause of its own?  Only after
+    """Is the second of two types joined by ", and" the subject of a clause of its own?  Only after
     a clause with words of its own before the first ("keep away from the baker, and the mixer can
-    be passed closer"; not "both the baker and the mixer need room")."""
-    if after not in _SINGULAR_VERBS and not (comma and after in _MODALS):
+    be passed closer"; not "both the baker, and the mixer, need room")."""
+    if not comma or after not in _SINGULAR_VERBS | _MODALS:
         return False
     k = first - 1
     while k >= 0 and not _HARD.match(tokens[k].text):

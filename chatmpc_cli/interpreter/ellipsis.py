@@ -11,7 +11,7 @@ _PLACE = {"near", "by", "past", "beside", "next", "round", "behind", "alongside"
 # "..., but the llama does": a verb alone says yes to what the clause before said no to
 _AUXILIARIES = {"does", "do", "did", "is", "are", "was", "were", "can", "could", "will", "would", "should",
                 "has", "have", "had", "must", "may", "might"}
-_NEGATIONS = {"not", "no", "never", "nothing", "none", "neither", "nor"}
+_NEGATIONS = {"not", "no", "never", "nothing", "none", "neither", "nor", "nobody", "hardly", "barely", "rarely", "seldom"}
 
 
 def _negated(words: list[str]) -> bool:
@@ -23,7 +23,7 @@ def ellipsis(text: str, before: str = "") -> str | None:
     "same", "opposite", "less", "more", or None when it is a clause of its own."""
     words = [w for w in _words(text) if w.isalpha() or "'" in w]
     content = [w for w in words if w not in FILLER and w not in EMPHASIS and w not in _PLACE]
-    if content and all(w in ("neither", "nor") or w in _AUXILIARIES for w in content):
+    if set(content) & {"neither", "nor"} and all(w in ("neither", "nor") or w in _AUXILIARIES for w in content):
         return "same"        # "..., and neither does the baker", "nor is the mixer"
     verb_alone = not content and any(w in _AUXILIARIES for w in words)
     if verb_alone and not set(words) & SAME_AS_BEFORE and _negated(_words(before)):

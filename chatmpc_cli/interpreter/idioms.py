@@ -137,15 +137,6 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(?:won't|will\s+not|wouldn't|would\s+not|doesn't|does\s+not|didn't|might\s+not|may\s+not)\s+"
      r"(?:even\s+)?notice\s+(?:you|the\s+robot|it)\s+(?:coming|approaching|until)\b(?!\s+(?:closer|nearer))",
      "is blind to the robot"),
-    # what follows a mishap to it ("if a flour sack splits we'll be cleaning for a week") is a reason
-    # to keep off, unless it is shrugged off ("if the mixer gets hit nothing happens")
-    (r"\bif\s+(?:(?:you|we|the\s+robot|it)\s+(?:knock|bump|hit|tip|topple|break|crack|scratch|nudge|clip|graze|"
-     r"dent|smash|drop|crash\s+into|run\s+into|bang\s+into)s?\s+(?:a|the|that|this|one|any)\s+object(?:\s+over)?"
-     r"|(?:a|the|that|this|one|any)\s+object\s+(?:splits|breaks|cracks|tips|topples|falls|spills|shatters|smashes|"
-     r"rips|tears|bursts|goes\s+over|gets\s+(?:hit|knocked|bumped|broken|scratched|dented|clipped)))"
-     r"(?![^.;!?]*\b(?:nothing|no\s+(?:big\s+)?deal|no\s+harm|(?:doesn't|does\s+not|won't)\s+matter|fine|okay|ok|"
-     r"whatever|who\s+cares|so\s+what|replace|spare|cheap|shrug|survive|bounce|laugh)\b)",
-     "do not touch the object, or"),
     (r"\bfazes\b", "bothers"), (r"\bfazed\b", "bothered"), (r"\bfaze\b", "bother"),    # "a robot won't faze him"
 )
 _COMPILED = tuple((re.compile(p), word) for p, word in _IDIOMS)
