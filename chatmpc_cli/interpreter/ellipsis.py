@@ -11,7 +11,9 @@ _PLACE = {"near", "by", "past", "beside", "next", "round", "behind", "alongside"
 # "..., but the llama does": a verb alone says yes to what the clause before said no to
 _AUXILIARIES = {"does", "do", "did", "is", "are", "was", "were", "can", "could", "will", "would", "should",
                 "has", "have", "had", "must", "may", "might"}
-_NEGATIONS = {"not", "no", "never", "nothing", "none", "neither", "nor", "nobody", "hardly", "barely", "rarely", "seldom"}
+# "hardly" and "barely" are left out: the clause before, read wrongly ("barely needs room"), would
+# reverse the one after too
+_NEGATIONS = {"not", "no", "never", "nothing", "none", "neither", "nor", "nobody", "rarely", "seldom"}
 
 
 def _negated(words: list[str]) -> bool:
