@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 from .history import undone_text
-from .terminal import shown
+from .terminal import metres, shown
 
 SIGN = {-1: "−1", 0: "0", 1: "+1"}
 MAX_TYPES_SHOWN = 6
@@ -70,13 +70,13 @@ def route_change(env, trial, previous=None) -> str:
     for t, c in now.items():
         b = before.get(t)
         if b is None:
-            items.append(f"{shown(t, 40)} {c:.3f}")
+            items.append(f"{shown(t, 40)} {metres(c)}")
         elif abs(c - b) > CLEARANCE_CHANGE:
-            items.append(f"{shown(t, 40)} {b:.3f} → [bold]{c:.3f}[/]")
+            items.append(f"{shown(t, 40)} {metres(b)} → [bold]{metres(c)}[/]")
         else:
             same += 1
             if len(now) <= MAX_TYPES_SHOWN:
-                items.append(f"{shown(t, 40)} {c:.3f}")
+                items.append(f"{shown(t, 40)} {metres(c)}")
     text = ", ".join(items[:MAX_TYPES_SHOWN]) + " m"
     if len(items) > MAX_TYPES_SHOWN:
         text += f" [dim]+{len(items) - MAX_TYPES_SHOWN} more[/]"

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 from .interpreter.updater import Feedback
+from .terminal import metres
 from .theta import GAMMA_MAX, GAMMA_MIN
 
 LABELS = ("as asked", "opposite", "no change", "at bound")
@@ -75,7 +76,7 @@ def explain(outcomes: Mapping[str, Outcome], updater=None, state: Mapping | None
     (its next step from ``state`` if the same is asked again) or what to do instead."""
     lines = []
     for t, o in outcomes.items():
-        moved = f"clearance {o.clearance_before:.3f} → {o.clearance_after:.3f} m"
+        moved = f"clearance {metres(o.clearance_before)} → {metres(o.clearance_after)} m"
         if o.label == "as asked":
             lines.append(f"{t}: {moved}, {o.wanted} as asked.")
         elif o.label == "opposite":
@@ -109,10 +110,10 @@ def _next(o: Outcome, updater, state, update_constant) -> str:
 def _at_bound(o: Outcome) -> str:
     if o.marker < 0:
         return (f"{o.type}: γ is at its lower bound {GAMMA_MIN:g} and cannot go further (clearance "
-                f"{o.clearance_after:.3f} m). To keep further from the {o.type}, give it a larger margin in the "
+                f"{metres(o.clearance_after)} m). To keep further from the {o.type}, give it a larger margin in the "
                 f"environment file, or let the robot pass closer to the other obstacles.")
     return (f"{o.type}: γ is at its upper bound {GAMMA_MAX:g}, the loosest barrier, and cannot go further "
-            f"(clearance {o.clearance_after:.3f} m). To pass closer to the {o.type}, give it a smaller margin "
+            f"(clearance {metres(o.clearance_after)} m). To pass closer to the {o.type}, give it a smaller margin "
             f"in the environment file.")
 
 

@@ -19,6 +19,7 @@ from .files import NotRegularFile, reason
 from .inputs import read_input, split_lines
 from .changes import SessionError
 from .session import Session, Trial
+from .terminal import metres
 
 MAX_PROMPT_FILE_BYTES = 16 << 20
 COMMANDS = ("set", "env", "undo", "reset")
@@ -234,7 +235,7 @@ def markdown_report(runs: Sequence[tuple], folder: Path, prompt_file: str, start
                 gamma += " (unchanged)"
             reached = "" if t.episode.reached_goal else " (goal not reached)"
             row = [str(t.number), text or "—", marker, gamma, f"{t.episode.steps}{reached}"]
-            row += [f"{c:.3f}" for c in t.episode.min_clearance]
+            row += [metres(c) for c in t.episode.min_clearance]
             row += [str(t.episode.softened_steps)]
             lines.append("| " + " | ".join(_cell(c) for c in row) + " |")
         lines.append("")

@@ -36,3 +36,10 @@ def plain(text: object, limit: int | None = MAX_SHOWN) -> str:
 def shown(text: object, limit: int | None = MAX_SHOWN) -> str:
     """``plain(text)`` escaped for rich markup: safe inside ``console.print("... {shown(x)} ...")``."""
     return escape(plain(text, limit))
+
+
+def metres(value: float) -> str:
+    """A clearance in metres, to the millimetre; a hair below zero (an active margin row, to the
+    solver's accuracy) reads 0.000, not -0.000."""
+    text = f"{value:.3f}"
+    return "0.000" if text == "-0.000" else text

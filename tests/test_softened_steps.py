@@ -56,3 +56,20 @@ def test_the_fallback_path_softens_the_same_way(monkeypatch):
     assert a.steps == b.steps and a.softened_steps == b.softened_steps
     assert np.max(np.abs(a.states - b.states)) < 1e-4
     assert b.steps_inside_margin == 0
+
+
+def test_a_clearance_a_hair_below_zero_reads_zero_not_minus_zero():
+    """A margin row held active leaves the clearance at about -1e-11 m: the summary says 0.000."""
+    from rich.console import Console
+
+    from chatmpc_cli.cli.common import summary_table
+    from chatmpc_cli.terminal import metres
+
+    env = load_environment(SOFTENED_ROOM)
+    episode = run_episode(env, CASES[1][1])
+    assert -1e-6 < episode.clearance.min() <= 0
+    console = Console(record=True, width=120)
+    console.print(summary_table(env, episode))
+    text = console.export_text()
+    assert "-0.000" not in text and "0.000 m" in text
+    assert (metres(-4e-10), metres(-0.0006), metres(0.9148)) == ("0.000", "-0.001", "0.915")

@@ -9,7 +9,7 @@ from typing import List, NoReturn, Sequence
 import typer
 from rich.console import Console
 
-from ..terminal import shown
+from ..terminal import metres, shown
 
 console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
@@ -213,11 +213,11 @@ def summary_table(env, episode, title: str = "Episode"):
     table.add_row("γ", "  ".join(f"{shown(t, 40)}={g:.4g}" for t, g in list(episode.gamma.items())[:12]))
     obstacles = list(zip(env.obstacles, episode.min_clearance))
     for o, c in obstacles[:12]:
-        table.add_row(f"min clearance {shown(o.type, 40)}", f"{c:.3f} m   (at {o.position[0]:g}, {o.position[1]:g})")
+        table.add_row(f"min clearance {shown(o.type, 40)}", f"{metres(c)} m   (at {o.position[0]:g}, {o.position[1]:g})")
     if len(obstacles) > 12:
         nearest = min(obstacles, key=lambda oc: oc[1])
         table.add_row("", f"... and {len(obstacles) - 12} more obstacles; nearest overall "
-                          f"{shown(nearest[0].type, 40)} {nearest[1]:.3f} m")
+                          f"{shown(nearest[0].type, 40)} {metres(nearest[1])} m")
     v, inside = episode.softened_steps, episode.steps_inside_margin
     table.add_row("softened steps", "[green]0[/]" if v == 0 else f"[red]{v}[/] (no safe input there)")
     if inside:

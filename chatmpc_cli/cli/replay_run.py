@@ -140,13 +140,13 @@ class ReplayRun:
 
 def _replay_line(say, step, k: int, total: int, session) -> None:
     from ..outcome import session_lines
-    from ..terminal import shown
+    from ..terminal import metres, shown
 
     environments = session.environments
     trial, e = step.trial, step.trial.episode
     where = "" if trial.environment == next(iter(environments)) else f" (Trial {trial.number} in {shown(trial.environment)})"
     gamma = "  ".join(f"{shown(t)}={g:.4g}" for t, g in trial.gamma.items())
-    clear = "  ".join(f"{shown(t)} {c:.3f}" for t, c in e.min_clearance_by_type().items())
+    clear = "  ".join(f"{shown(t)} {metres(c)}" for t, c in e.min_clearance_by_type().items())
     what = step.line.text if step.line is not None else None
     prompt = f"“{shown(what)}”" if what else "(no prompt)"
     same = "  [yellow](θ unchanged)[/]" if step.line is not None and not trial.changed else ""
