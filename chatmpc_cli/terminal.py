@@ -38,6 +38,11 @@ def shown(text: object, limit: int | None = MAX_SHOWN) -> str:
     return escape(plain(text, limit))
 
 
+def counted(n: int, noun: str) -> str:
+    """``1 state``, ``2 states``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def metres(value: float) -> str:
     """A clearance in metres, to the millimetre; a hair below zero (an active margin row, to the
     solver's accuracy) reads 0.000, not -0.000."""

@@ -86,6 +86,16 @@ def _broken_check(self, x):
     raise AttributeError("'DefaultSolver' object has no attribute 'update'")
 
 
+def direct_and_fallback(env, monkeypatch) -> tuple[Controller, Controller]:
+    """A controller on the direct path and one that fell back to cvxpy's own solve."""
+    direct = Controller(env)
+    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        fallback = Controller(env)
+    return direct, fallback
+
+
 def test_fallback_warns_in_one_line(monkeypatch):
     monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
     with pytest.warns(RuntimeWarning) as caught:
@@ -105,11 +115,7 @@ def test_fallback_path_gives_the_direct_paths_episodes(env_name, monkeypatch):
     steps, their closed loops by at most 3e-6 here.
     """
     env = load_environment(env_name)
-    direct = Controller(env)
-    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        fallback = Controller(env)
+    direct, fallback = direct_and_fallback(env, monkeypatch)
     assert direct.backend == "direct" and fallback.backend == "cvxpy"
     for gamma in PAPER_TRIALS:
         a = run_episode(env, gamma, controller=direct)

@@ -9,17 +9,14 @@ Before margin rows, both episodes below entered a margin at two states.
 
 from __future__ import annotations
 
-import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from chatmpc_cli import subproblem_clarabel
-from chatmpc_cli.controller import Controller
 from chatmpc_cli.environment_file import load_environment
 from chatmpc_cli.episode import run_episode
-from test_controller_reporting import _broken_check
+from test_controller_reporting import direct_and_fallback
 
 SOFTENED_ROOM = Path(__file__).parent / "data" / "softened.yaml"
 CASES = [
@@ -45,11 +42,7 @@ def test_the_rates_do_give_way_in_the_cluttered_room():
 
 def test_the_fallback_path_softens_the_same_way(monkeypatch):
     env = load_environment(SOFTENED_ROOM)
-    direct = Controller(env)
-    monkeypatch.setattr(subproblem_clarabel.ClarabelSubproblem, "check", _broken_check)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        fallback = Controller(env)
+    direct, fallback = direct_and_fallback(env, monkeypatch)
     assert fallback.backend == "cvxpy"
     a = run_episode(env, CASES[1][1], controller=direct)
     b = run_episode(env, CASES[1][1], controller=fallback)

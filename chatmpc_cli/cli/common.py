@@ -9,7 +9,7 @@ from typing import List, NoReturn, Sequence
 import typer
 from rich.console import Console
 
-from ..terminal import metres, shown
+from ..terminal import counted, metres, shown
 
 console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
@@ -221,7 +221,7 @@ def summary_table(env, episode, title: str = "Episode"):
     v, inside = episode.softened_steps, episode.steps_inside_margin
     table.add_row("softened steps", "[green]0[/]" if v == 0 else f"[red]{v}[/] (no safe input there)")
     if inside:
-        table.add_row("inside a margin", f"[bold red]{inside}[/] state{'' if inside == 1 else 's'} with h < 0")
+        table.add_row("inside a margin", f"[bold red]{counted(inside, 'state')}[/] with h < 0")
     if episode.unconverged_steps:
         table.add_row("not converged", f"[yellow]{episode.unconverged_steps} steps stopped before the SCP "
                                        "converged (iteration cap or solver failure)[/]")

@@ -7,6 +7,7 @@ from typing import List, Optional
 
 import typer
 
+from ..terminal import counted
 from ..theta import BOUNDS_TEXT
 from .common import DEFAULT_OUT, ENV_HELP, ENV_METAVAR, UsageError, check_out_file, check_out_folder, err_console, \
     fail, load_env, parse_gamma_options, relative, report_console, run_with_progress, \
@@ -56,8 +57,7 @@ def run(
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
     inside = episode.steps_inside_margin
     if inside:
-        states = f"{inside} state{'' if inside == 1 else 's'}"
-        err_console.print(f"[bold red]inside a margin[/] at {states} (h < 0): no safe input existed there"
+        err_console.print(f"[bold red]inside a margin[/] at {counted(inside, 'state')} (h < 0): no safe input existed there"
                           + ("" if strict else "; --strict makes this exit with status 1"), soft_wrap=True)
     if failed:
         fail("; ".join(failed), code=1)
