@@ -94,6 +94,33 @@ def paper():
     (YARD, "the goat is busy eating, it won't notice you approaching", {"goat": -1}),
     (YARD, "the goat won't even notice if you go a bit closer", {"goat": +1}),
     (YARD, "nothing fazes that goat", {"goat": +1}),
+    # "everything ... except the Y, <a clause that points back>": that clause is Y's; ", and the rest ..."
+    # has a clause of its own
+    (YARD, "you may pass everything closer except the goat, give it a wide berth",
+     {"child": +1, "crate": +1, "gardener": +1, "goat": -1}),
+    (PARLOUR, "All of them can be passed closer apart from the orchid, keep clear of that one.",
+     {"upright piano": +1, "dog": +1, "nurse": +1, "flower bucket": +1, "orchid": -1}),
+    (YARD, "Mind the child, and the others you can pass closer.", {"child": -1, "crate": +1, "gardener": +1, "goat": +1}),
+    (YARD, "Mind the child, and the others too.", {"child": -1, "crate": -1, "gardener": -1, "goat": -1}),
+    # "no reason not to" says yes; irregular plurals name the type
+    (PARLOUR, "there's no reason not to squeeze past the piano", {"upright piano": +1}),
+    (PARLOUR, "there is no good reason not to give the dog room", {"dog": -1}),
+    (YARD, "keep away from the children while you hug the crate", {"child": -1, "crate": +1}),
+    # a sore body part, what sticks out, who had to get out of the way, what folds or snaps at a touch
+    (PARLOUR, "the nurse has a sore knee and can't step back quickly", {"nurse": -1}),
+    (YARD, "the crate has a plank poking out of it", {"crate": -1}),
+    (YARD, "the gardener had to jump out of the way", {"gardener": -1}),
+    (PARLOUR, "the orchid snaps if you so much as graze it", {"orchid": -1}),
+    (YARD, "why did you circle the crate like it was on fire", {"crate": +1}),
+    (YARD, "the crate could roll onto someone's foot", {"crate": -1}),
+    # "can't knock it over" after what holds it down says it is sturdy; without, it may forbid
+    (YARD, "the crate is bolted down, you can't knock it over", {"crate": +1}),
+    (YARD, "the crate is priceless, you can't knock it over", {"crate": -1}),
+    # centuries old, one of a kind; "all of it"; a yes/no question with no distance word
+    (ROOM, "that bookshelf is three hundred years old", {"bookshelf": -1}),
+    (ROOM, "the sofa is one of a kind", {"sofa": -1}),
+    (ROOM, "be gentle around all of it", {"cat": -1, "sofa": -1, "bookshelf": -1, "bicycle": -1}),
+    (YARD, "is the crate the one that came from the farm?", {}),
 ])
 def test_readings(paper, types, prompt, expected):
     marker = dict(paper.with_types(types).extract(prompt).marker)

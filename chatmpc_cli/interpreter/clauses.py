@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 from .mentions import Mention, find_mentions
-from .several import EXCEPT, FRONTED
+from .several import EXCEPT, FRONTED, OTHERS
 from .text import PLACEHOLDER, _Token, _tokenize
 
 _HARD = re.compile(r"^[.!?;]+$")
@@ -19,6 +19,8 @@ _SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "h
 # "everything except the mirror": what follows is left out of the clause before, never borrows its predicate
 _EXCEPT_WORDS = {"except", "besides", "excluding"}
 _RELATIVE = {"which", "who", "whose", "that", "as", "since", "because", "it", "it's", "its", "he", "she", "they"}
+# words that point back to the types just left out ("... except the music box, keep away from that")
+_BACK = {"them", "it", "that", "those", "these", "him", "her", "they", "he", "she"}
 _CONTRAST_WORDS = {"but", "while", "whereas", "although", "though", "however", "yet", "instead", "otherwise"}
 _COORD_WORDS = {"and", "or", "nor", ",", "&", "the", "a", "an", "my", "your", "our", "both", "either",
                 "neither", "this", "that", "these", "those", "his", "her", "their", "as", "well"}
@@ -79,7 +81,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
             comma_only = not any(w in _COORD_LINKS - {","} for w in between)
             if comma_only and not (after in _LIST_END or e2 in starts or _HARD.match(after)):
                 continue
-            if _own_subject(tokens, s1, after, "," in between, in_mention):
+            others = tuple(tokens[k].low for k in range(s2, e2)) in OTHERS
+            if _own_subject(tokens, s1, after, "," in between, in_mention, others):
                 continue
             no_split.update(range(e1, s2))
 
@@ -181,11 +184,18 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     return out, mentions
 
 
-def _own_subject(tokens: list[_Token], first: int, after: str, comma: bool, in_mention: dict[int, Mention]) -> bool:
+def _own_subject(tokens: list[_Token], first: int, after: str, comma: bool, in_mention: dict[int, Mention],
+                 others: bool = False) -> bool:
     """Is the second of two types joined by ", and" the subject of a clause of its own?  Only after
     a clause with words of its own before the first ("keep away from the baker, and the mixer can
-    be passed closer"; not "both the baker, and the mixer, need room")."""
-    if not comma or after not in _SINGULAR_VERBS | _MODALS:
+    be passed closer"; not "both the baker, and the mixer, need room").  When the second is a word
+    for the others, any words after it will do ("careful with the baker, and the rest you can pass
+    closer"; not "careful with the baker, and the rest too")."""
+    if not comma:
+        return False
+    if others and (after in _LIST_END or _HARD.match(after)):
+        return False
+    if not others and after not in _SINGULAR_VERBS | _MODALS:
         return False
     k = first - 1
     while k >= 0 and not _HARD.match(tokens[k].text):
@@ -202,18 +212,21 @@ def _predicates_after_exceptions(segments: list[_Segment], in_mention: dict[int,
     them is theirs ("everything except the saw, which is dangerous, can be passed closer")."""
     out: list[_Segment] = []
     host: _Segment | None = None
+    left_out: _Segment | None = None     # the types left out, when the clause before had its own predicate
     for seg in segments:
         ends = [m.end for k in range(seg.start, seg.end) if (m := in_mention.get(k)) is not None]
         before = out[-1] if out and out[-1].sentence == seg.sentence else None
         if seg.lead in _EXCEPT_WORDS and before is not None and before.types:
-            host = before
+            host, left_out = before, seg if not before.bare else None
             if ends and max(ends) < seg.end:
                 host.bare = False
                 out.append(_Segment(seg.sentence, seg.start, max(ends), seg.lead, list(seg.types), False))
                 out.append(_Segment(seg.sentence, max(ends), seg.end, "", [], False, host))
                 continue
         elif host is not None and (host.sentence != seg.sentence or seg.types):
-            host = None
+            host = left_out = None
+        elif left_out is not None and any(tokens[k].low in _BACK for k in range(seg.start, seg.end)):
+            seg.host = left_out      # "pass everything closer except the cat, give it room": the cat's
         elif host is not None and tokens[seg.start].low not in _RELATIVE:
             host.bare = False
             seg.host = host

@@ -38,13 +38,15 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "bruise", "drill", "saw", "chainsaw", "blowtorch", "soldering", "repainted", "varnished", "waxed",
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
-          "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic"}
+          "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic", "snap", "snappy", "dangle",
+          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
 # in a comparison after a complaint ("around it like it was a bomb"): too careful
 DREAD = {"bomb", "bombs", "glass", "egg", "eggs", "eggshells", "explode", "explodes", "poison", "poisonous", "lava",
-         "plague", "contagious", "alive", "landmine", "mine", "grenade", "nitroglycerin", "china", "porcelain"}
+         "plague", "contagious", "alive", "landmine", "mine", "grenade", "nitroglycerin", "china", "porcelain", "fire", "flames",
+         "radioactive"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",

@@ -127,11 +127,32 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(?:you\s+)?(?:couldn't|could\s+not)\s+(?:knock|tip|topple|budge|shift|move)\s+(the\s+object|it|him|her|them)"
      r"(?:\s+(?:over|down))?(?:\s+(?:even\s+)?if\s+you\s+tried)?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)",
      r"\1 is rock solid"),
+    # after what holds it down, "you can't knock it over" says what it is like, not what not to do
+    (r"\b((?:bolted|screwed|nailed|welded|anchored|fixed|glued|cemented|clamped|heavy|solid|sturdy|weighs)\b[^.;!?]*?)"
+     r"\b(?:you\s+)?(?:can't|cannot|can\s+not|won't|will\s+not)\s+(?:knock|tip|topple|push)\s+(the\s+object|it|him|her|"
+     r"them)\s+(?:over|down)\b", r"\1\2 is rock solid"),
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\b",
      r"\1 is deaf"),
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+see\b",
      r"\1 is blind"),
     (r"\bhard\s+of\s+hearing\b", "deaf"),
+    # a body part that hurts makes its owner frail, and "back" there is no direction
+    (r"\b(?:bad|sore|weak|dodgy|gammy|stiff|injured|broken|new|fake|replaced)\s+(back|hips?|knees?|legs?|ankles?|"
+     r"feet|foot|shoulders?|wrists?|arms?|heart|neck)\b", "frail body"),
+    (r"\bso\s+much\s+as\b", "even"),      # "if you so much as touch it"
+    (r"\b(?:onto|on|over|into)\s+(?:someone's|somebody's|anyone's|your|my|his|her|their|people's|a\s+\w+'s)\s+"
+     r"(?:foot|feet|toes?|hands?|fingers?|legs?|head|face)\b", "and hurt someone"),    # "could roll onto someone's foot"
+    # what cannot be had again, what is centuries old, what comes without warning
+    (r"\b(?:one\s+of\s+a\s+kind|pride\s+and\s+joy)\b", "irreplaceable"),
+    (r"\b(?:(?:\d\s*)?\d\d\d+|(?:a|one|two|three|four|five|several|a\s+few)\s+hundred|hundreds\s+of|centuries)\s+"
+     r"years?\s+old\b|\bcenturies\s+old\b", "antique"),
+    (r"\b(?:without\s+(?:any\s+|a\s+|much\s+)?warning|out\s+of\s+nowhere)\b", "in an unpredictable way"),
+    # what sticks out reaches further than the obstacle seems to ("further than it looks" is its reach)
+    (r"\b(?:sticks|sticking|stick|pokes|poking|juts|jutting)\s+out(?:\s+(?:a\s+lot\s+)?(?:further|farther|more)"
+     r"\s+than\s+(?:it\s+looks|it\s+seems|you\s+think|you'd\s+think|you\s+would\s+think))?", "protrudes"),
+    # who had to get out of the robot's way was nearly hit
+    (r"\bhad\s+to\s+(?:step|move|jump|leap|dodge|duck|get|scramble|hop|squeeze)\s+(?:aside|out\s+of\s+(?:the|your|its)"
+     r"\s+way|back|away|sideways)\b", "was almost hit"),
     # who will not notice the robot until it is there is startled by it; "won't even notice if
     # you pass closer" says the opposite and keeps its words
     (r"\b(?:won't|will\s+not|wouldn't|would\s+not|doesn't|does\s+not|didn't|might\s+not|may\s+not)\s+"

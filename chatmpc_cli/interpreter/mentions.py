@@ -33,12 +33,22 @@ class Mention:
         return _plain(self.text) in _surface_forms(self.type)
 
 
+# plurals no rule makes ("children" for a type "child", "firemen" for "fireman")
+_IRREGULAR = {"child": "children", "person": "people", "man": "men", "woman": "women", "mouse": "mice",
+              "goose": "geese", "ox": "oxen", "foot": "feet", "tooth": "teeth", "louse": "lice", "die": "dice"}
+
+
 def _plurals(word: str) -> set[str]:
     forms = {word, word + "s", word + "es"}
     if word.endswith("y") and len(word) > 2 and word[-2] not in "aeiou":
         forms.add(word[:-1] + "ies")
     if word.endswith("f"):
         forms.add(word[:-1] + "ves")
+    if word.endswith("fe"):
+        forms.add(word[:-2] + "ves")
+    for one, many in _IRREGULAR.items():
+        if word.endswith(one):
+            forms.add(word[:len(word) - len(one)] + many)     # "fireman" -> "firemen"
     return forms
 
 

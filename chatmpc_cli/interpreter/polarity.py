@@ -95,6 +95,8 @@ def _base(words: list[str], k: int) -> int:
         return 0     # "we throw them away anyway": what happens to it, not a distance
     if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
         return -1    # "out of your way"
+    if w == "back" and nxt in ("home", "then", "when", "in", "at", "there"):
+        return 0     # "my horse back home", "back then": a place or a time
     if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
         return 0     # "would you mind passing": a polite request, no care
     if w in AWAY or w in CARE or _said_of(w, FRAIL):
@@ -177,8 +179,9 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
             negation = None
         elif w in CANCELLING_NEGATORS and negation is not None:
             negation = None      # "never pass it without room", "don't stop giving it room": the two cancel
-        elif w == "not" and negation is not None and k - negation == 1 and seg[negation] == "not":
-            negation = None      # "don't NOT give it room": the two cancel
+        elif w == "not" and negation is not None and (k - negation == 1 and seg[negation] == "not"
+                                                      or _no_reason(seg[negation + 1:k])):
+            negation = None      # "don't NOT give it room", "there's no reason not to": the two cancel
         elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None and not excess else +1, w))
@@ -210,6 +213,17 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
     return _kept([(-s, v) for s, v in votes] if mood.less else votes)
 
 
+_YES_NO = {"is", "are", "was", "were", "does", "did", "has"}
+_REASONS = {"reason", "need", "point", "excuse", "cause"}
+_REASON_FILL = _REASONS | {"why", "for", "you", "it", "the", "robot", "to", "should", "would", "could", "can",
+                           "at", "all", "real", "good", "whatsoever"}
+
+
+def _no_reason(between: list[str]) -> bool:
+    """The words between "no" and "not" in "there's no (good) reason (for you) not to"."""
+    return any(w in _REASONS for w in between) and all(w in _REASON_FILL for w in between)
+
+
 def _kept(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
     """A worry outvotes the rest ("nervous near it"); a place word ("near") counts only alone."""
     if any(w in WORRY for _, w in votes):
@@ -235,7 +249,8 @@ class _Mood:
     def of(cls, seg: list[str], request: bool) -> "_Mood":
         pairs = list(zip(seg, seg[1:]))
         modal = any(w in MODALS for w in seg)
-        excess = any(w in EXCESS_CLAUSE for w in seg) or any(
+        excess = any(w in EXCESS_CLAUSE and not (w == "why" and k and seg[k - 1] in _REASONS)
+                     for k, w in enumerate(seg)) or any(
             a in EXCESS_NEXT and (_base(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
         ) or any(a == "than" and b in THAN_NEEDED for a, b in pairs)
         return cls(less=any(w in LESS for w in seg),
@@ -292,6 +307,8 @@ def polarity(text: str) -> Polarity:
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
+    if not votes and words and words[0] in _YES_NO and not any(_base(words, k) for k in range(len(words))):
+        return Polarity(0, ("=question",), content=True)     # "is the winch what they use?": asks, wishes nothing
     votes = _harm_first(votes)
     if not votes and before and len(before) < len(words):
         votes = _comparison(before, words[len(before):])

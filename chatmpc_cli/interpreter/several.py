@@ -14,7 +14,7 @@ _GENERIC = [
     ("everything",), ("every", "obstacle"), ("every", "object"), ("all", "obstacles"), ("all", "objects"),
     ("all", "the", "obstacles"), ("all", "the", "objects"), ("all", "of", "them"), ("both", "of", "them"),
     ("the", "obstacles"), ("obstacles",), ("any", "obstacle"), ("each", "obstacle"),
-    ("any", "of", "them"), ("each", "of", "them"), ("every", "one", "of", "them"), ("them", "all"),
+    ("all", "of", "it"), ("any", "of", "them"), ("each", "of", "them"), ("every", "one", "of", "them"), ("them", "all"),
     ("the", "whole", "lot"), ("the", "two", "of", "them"), ("the", "pair", "of", "them"),
     ("all", "three"), ("all", "four"), ("all", "five"), ("all", "six"), ("the", "three", "of", "them"),
     ("the", "four", "of", "them"), ("the", "five", "of", "them"),
@@ -27,6 +27,7 @@ _OTHERS = [
     ("all", "the", "other", "obstacles"), ("all", "the", "other", "things"), ("every", "other", "obstacle"),
     ("all", "other", "obstacles"), ("the", "remaining", "ones"), ("whatever", "else"),
 ]
+OTHERS = frozenset(_OTHERS)
 # "the rest of the aisle" is no obstacle; "the rest of them" is
 _REST_OF = {"them", "it", "us", "obstacles", "things", "stuff", "objects"}
 # After (or before) a word for every obstacle, the ones left out: "everything except the mirror".
