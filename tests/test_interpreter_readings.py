@@ -116,6 +116,14 @@ def paper():
     # "can't knock it over" after what holds it down says it is sturdy; without, it may forbid
     (YARD, "the crate is bolted down, you can't knock it over", {"crate": +1}),
     (YARD, "the crate is priceless, you can't knock it over", {"crate": -1}),
+    (YARD, "The crate is heavy, but you can't knock it over, it's full of eggs.", {"crate": -1}),
+    (YARD, "The crate is solid, you can't tip it over, it would flood the yard.", {"crate": -1}),
+    # negative questions: "why don't you" suggests, "why didn't you" says it should have, "can't you" asks
+    (YARD, "why don't you go closer to the crate", {"crate": +1}),
+    (YARD, "Why don't you keep further from the goat?", {"goat": -1}),
+    (YARD, "why didn't you keep away from the goat", {"goat": -1}),
+    (YARD, "Can't you get a bit closer to the crate?", {"crate": +1}),
+    (YARD, "can't you see the goat is scared?", {"goat": -1}),
     # centuries old, one of a kind; "all of it"; a yes/no question with no distance word
     (ROOM, "that bookshelf is three hundred years old", {"bookshelf": -1}),
     (ROOM, "the sofa is one of a kind", {"sofa": -1}),

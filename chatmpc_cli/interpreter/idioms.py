@@ -127,10 +127,18 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(?:you\s+)?(?:couldn't|could\s+not)\s+(?:knock|tip|topple|budge|shift|move)\s+(the\s+object|it|him|her|them)"
      r"(?:\s+(?:over|down))?(?:\s+(?:even\s+)?if\s+you\s+tried)?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)",
      r"\1 is rock solid"),
-    # after what holds it down, "you can't knock it over" says what it is like, not what not to do
-    (r"\b((?:bolted|screwed|nailed|welded|anchored|fixed|glued|cemented|clamped|heavy|solid|sturdy|weighs)\b[^.;!?]*?)"
+    # after what holds it down, "you can't knock it over" says what it is like, not what not to do;
+    # after "but", or with what would happen next ("it would flood the shop"), it forbids
+    (r"\b((?:bolted|screwed|nailed|welded|anchored|fixed|glued|cemented|clamped|heavy|solid|sturdy|weighs)\b"
+     r"(?:(?!\bbut\b|\bthough\b|\byet\b)[^.;!?])*?)"
      r"\b(?:you\s+)?(?:can't|cannot|can\s+not|won't|will\s+not)\s+(?:knock|tip|topple|push)\s+(the\s+object|it|him|her|"
-     r"them)\s+(?:over|down)\b", r"\1\2 is rock solid"),
+     r"them)\s+(?:over|down)\b(?![^.;!?]*(?:\bwould\b|\bwill\b|'ll\b|\bfull\s+of\b|\bor\s+else\b))",
+     r"\1\2 is rock solid"),
+    # "can't you go a bit closer?" asks for it
+    (r"^\s*(?:can't|cannot|couldn't|could\s+not|won't|wouldn't)\s+you\b(?!\s+see\b)", "can you"),
+    (r"^\s*(?:can't|cannot|couldn't|don't)\s+you\s+see\b(?:\s+that\b)?", "look,"),     # "can't you see it's scared?"
+    (r"^\s*why\s+(?:(?:didn't|did\s+not)\s+you|did\s+you\s+not)\b", "you should have"),      # "why didn't you keep away?"
+    (r"^\s*why\s+(?:don't|do\s+not)\s+you\b|^\s*why\s+not\b(?!\s*[?!.,]|\s*$)", "please"),   # a suggestion
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\b",
      r"\1 is deaf"),
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+see\b",
