@@ -117,7 +117,15 @@ def paper():
     (YARD, "the crate is bolted down, you can't knock it over", {"crate": +1}),
     (YARD, "the crate is priceless, you can't knock it over", {"crate": -1}),
     (YARD, "The crate is heavy, but you can't knock it over, it's full of eggs.", {"crate": -1}),
-    (YARD, "The crate is solid, you can't tip it over, it would flood the yard.", {"crate": -1}),
+    (YARD, "The crate is solid, you can't knock it over, it would flood the yard.", {"crate": -1}),
+    # work half done or long in the making; "half the yard" of room; "cut it much finer"; "nowhere near";
+    # avoiding "like crazy" is too much of it, racing past "like crazy" reckless; "to set up" is no train set
+    (ROOM, "the bookshelf has a half-built model ship on it", {"bookshelf": -1}),
+    (ROOM, "that bookshelf took days to arrange", {"bookshelf": -1}),
+    (YARD, "You left half the yard between you and the crate.", {"crate": +1}),
+    (ROOM, "you could cut it much finer past the bicycle", {"bicycle": +1}),
+    (YARD, "the goat was nowhere near you and you still veered like mad", {"goat": +1}),
+    (YARD, "you raced past the goat like crazy", {"goat": -1}),
     # negative questions: "why don't you" suggests, "why didn't you" says it should have, "can't you" asks
     (YARD, "why don't you go closer to the crate", {"crate": +1}),
     (YARD, "Why don't you keep further from the goat?", {"goat": -1}),

@@ -39,7 +39,8 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
           "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic", "snap", "snappy", "dangle",
-          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch"}
+          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "glass", "crystal", "porcelain",
+          "ceramic", "jars"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
@@ -134,3 +135,10 @@ LIKING = {"would", "i'd", "you'd", "we'd", "they'd", "i", "you", "we", "they", "
           "feel", "looks", "look", "seems", "seem", "things", "something"}
 # after a negation these cancel it: "never pass it without room", "don't stop giving it room"
 CANCELLING_NEGATORS = {"without", "stop", "quit", "stopping"}
+# avoiding done "like crazy" was too much of it; a yes/no question; "there is no (good) reason (for you) not to"
+AVOIDING = {"swerved", "swerve", "swerving", "veered", "veer", "veering", "dodged", "dodging", "avoided", "avoiding",
+            "detoured", "circled", "steered", "zigzagged", "ducked"}
+YES_NO = {"is", "are", "was", "were", "does", "did", "has"}
+REASONS = {"reason", "need", "point", "excuse", "cause"}
+REASON_FILL = REASONS | {"why", "for", "you", "it", "the", "robot", "to", "should", "would", "could", "can",
+                         "at", "all", "real", "good", "whatsoever"}

@@ -20,7 +20,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     # "you cut it fine past it" (no modal: told of the last run) went too close; "cut it fine" asks to
     (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|"
      r"a\s+(?:bit|little|touch|tad)\s+)?(?:fine|close)\b", r"\1 went too close"),
-    (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch)\s+|really\s+|very\s+|pretty\s+)?(?:fine|finer|close|closer)\b",
+    (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch|lot)\s+|really\s+|very\s+|pretty\s+|much\s+|even\s+|way\s+)?"
+     r"(?:fine|finer|close|closer)\b",
      "closer"),
     (r"\b(you|robot)\s+(?:practically\s+|basically\s+|almost\s+|nearly\s+|just\s+)?(?:circled|orbited)\b",
      r"\1 went too wide around"),
@@ -58,13 +59,13 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(you|robot)\s+(were|was|got|came|went|drove|passed)\s+right\s+on\s+top\s+of\b", r"\1 \2 too close to"),
     (r"\b(?:weighs|weigh|weighing)\s+(?:like\s+|about\s+|over\s+)?(?:a\s+ton|tons|a\s+tonne)\b", "is heavy"),
     (r"\bbuilt\s+like\s+a\s+(?:tank|brick\s+\w+|rock|truck|fortress)\b", "sturdy"),
-    (r"\b(?:the\s+)?long\s+way\s+(?:a)?round\b", "detour"),
+    (r"\b(?:the\s+)?long\s+way\s+(?:a)?round\b|\b(?:the\s+)?scenic\s+route\b", "detour"),
     (r"\b(?:is|are|was|were|'s|'re|gets|got)\s+(?:totally\s+|quite\s+|completely\s+|well\s+)?used\s+to\s+"
      r"(?:you|robots?|the\s+robot|it|machines|them|being\s+passed)\b", " tame"),
     (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+|like\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
      r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
     (r"\b(?:one|a\s+single|a\s+tiny|the\s+slightest|any)\s+(?:bump|knock|touch|nudge|tap|jolt|wobble)\s+"
-     r"(?=and|would|will|could|might|brings|and\s+it)\b", "fragile "),
+     r"(?=and\b|would\b|will\b|could\b|might\b|brings\b|,)", "fragile "),
     (r"\b(?:bring|brings|bringing|brought)\s+(?:it|them|the\s+whole\s+thing|everything)\s+(?:all\s+)?(?:crashing\s+)?down\b",
      "collapse"),
     # a minimizer: "it's just a suitcase", "they're just barrels", "only an old box" -- it does not matter much
@@ -148,6 +149,14 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(?:bad|sore|weak|dodgy|gammy|stiff|injured|broken|new|fake|replaced)\s+(back|hips?|knees?|legs?|ankles?|"
      r"feet|foot|shoulders?|wrists?|arms?|heart|neck)\b", "frail body"),
     (r"\bso\s+much\s+as\b", "even"),      # "if you so much as touch it"
+    # work that took long to make, and work not finished, is easily spoilt
+    (r"\btook\s+(?:\w+\s+)?(?:weeks|days|hours|months|ages|forever|years)\s+to\s+(?:set\s+up|build|make|assemble|arrange|"
+     r"finish|stack|put\s+together|paint|carve)\b", "is precious"),
+    (r"\b(?:half[\s,-]+(?:finished|built|done|made|sewn)|unfinished|work\s+in\s+progress)\b", "delicate"),
+    (r"\bnowhere\s+near\b", "far from"),     # "it was nowhere near you and you still swerved"
+    # "you left half the warehouse between you and it", "leave it half the quay": a lot of room
+    (r"\b(leave|left|leaving|give|gave|giving|keep|kept|keeping)\s+((?:the\s+object|him|her|it|them)\s+)?half\s+(?:the|a)\s+"
+     r"(?!time\b|way\b|chance\b)[a-z]+\b", r"\1 \2lots of room"),
     (r"\b(?:onto|on|over|into)\s+(?:someone's|somebody's|anyone's|your|my|his|her|their|people's|a\s+\w+'s)\s+"
      r"(?:foot|feet|toes?|hands?|fingers?|legs?|head|face)\b", "and hurt someone"),    # "could roll onto someone's foot"
     # what cannot be had again, what is centuries old, what comes without warning

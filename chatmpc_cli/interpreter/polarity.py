@@ -32,10 +32,11 @@ import re
 from dataclasses import dataclass
 
 from .cues import (  # the words this layer reads
-    AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT, COPULA,
-    DISPOSE, DREAD, EXCESS_CLAUSE, EXCESS_NEXT, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS, MODIFIED,
-    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, RECKLESS, ROOM,
-    SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY,
+    AVOIDING, AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT,
+    COPULA, DISPOSE, DREAD, EXCESS_CLAUSE, EXCESS_NEXT, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS, MODIFIED,
+    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, REASON_FILL,
+    REASONS, RECKLESS, ROOM, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS,
+    WORRY, YES_NO,
 )
 from .idioms import plain
 
@@ -213,15 +214,9 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
     return _kept([(-s, v) for s, v in votes] if mood.less else votes)
 
 
-_YES_NO = {"is", "are", "was", "were", "does", "did", "has"}
-_REASONS = {"reason", "need", "point", "excuse", "cause"}
-_REASON_FILL = _REASONS | {"why", "for", "you", "it", "the", "robot", "to", "should", "would", "could", "can",
-                           "at", "all", "real", "good", "whatsoever"}
-
-
 def _no_reason(between: list[str]) -> bool:
     """The words between "no" and "not" in "there's no (good) reason (for you) not to"."""
-    return any(w in _REASONS for w in between) and all(w in _REASON_FILL for w in between)
+    return any(w in REASONS for w in between) and all(w in REASON_FILL for w in between)
 
 
 def _kept(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
@@ -249,7 +244,7 @@ class _Mood:
     def of(cls, seg: list[str], request: bool) -> "_Mood":
         pairs = list(zip(seg, seg[1:]))
         modal = any(w in MODALS for w in seg)
-        excess = any(w in EXCESS_CLAUSE and not (w == "why" and k and seg[k - 1] in _REASONS)
+        excess = any(w in EXCESS_CLAUSE and not (w == "why" and k and seg[k - 1] in REASONS)
                      for k, w in enumerate(seg)) or any(
             a in EXCESS_NEXT and (_base(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
         ) or any(a == "than" and b in THAN_NEEDED for a, b in pairs)
@@ -283,7 +278,8 @@ def _comparison(before: list[str], compared: list[str]) -> list[tuple[int, str]]
     """A comparison that mocks the last run: around it "like it would bite" (too careful, +1),
     past it "like a maniac" (reckless, -1); "treat it like glass" asks for care."""
     if any(w in RECKLESS for w in compared):
-        return [(-1, "like")]
+        # "you swerved like crazy": so much avoiding was too much; "drove past it like crazy" reckless
+        return [(+1, "like")] if any(w in AVOIDING for w in before) else [(-1, "like")]
     mood = _Mood.of(before, False)
     if (mood.past or mood.excess) and any(_said_of(w, FRAIL) or w in DREAD for w in compared):
         return [(+1, "like")]
@@ -307,7 +303,7 @@ def polarity(text: str) -> Polarity:
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
-    if not votes and words and words[0] in _YES_NO and not any(_base(words, k) for k in range(len(words))):
+    if not votes and words and words[0] in YES_NO and not any(_base(words, k) for k in range(len(words))):
         return Polarity(0, ("=question",), content=True)     # "is the winch what they use?": asks, wishes nothing
     votes = _harm_first(votes)
     if not votes and before and len(before) < len(words):
