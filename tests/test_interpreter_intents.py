@@ -323,7 +323,7 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv",
-        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 17)}}
+        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 19)}}
 
 
 def read_set(name):
@@ -348,7 +348,8 @@ def read_set(name):
 # 5, 2.7 %; test11 and test12 (written apart, measured together after test10 was read) 98.5 %, 2, 1.5 % and
 # 94.6 %, 3, 3.1 %; test13 and test14 (written apart, measured together after test11 and test12 were read)
 # 92.7 %, 11, 3.8 % and 93.5 %, 7, 4.6 %; test15 and test16 (the same, after test13, test14 and a review
-# were read) 96.2 %, 4, 3.8 % and 95.8 %, 3, 4.6 %. All have been seen since, so meeting the target on them proves nothing; a new held-out
+# were read) 96.2 %, 4, 3.8 % and 95.8 %, 3, 4.6 %; test17 and test18 (the same, after test15, test16 and a
+# second review were read) 97.3 %, 3, 1.5 % and 94.6 %, 5, 3.5 %. All have been seen since, so meeting the target on them proves nothing; a new held-out
 # set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
@@ -358,7 +359,7 @@ def read_set(name):
     ("test2", 0.965, 3, 0.05),        # measured 98.1 %, 2, 3.0 %
     ("test3", 0.965, 2, 0.05),        # measured 98.2 %, 1, 1.8 %
     ("test4", 0.965, 1, 0.05),        # measured 98.3 %, 0, 3.3 %
-    ("test5", 0.97, 2, 0.05),         # measured 98.5 %, 1, 1.9 %
+    ("test5", 0.97, 2, 0.05),         # measured 98.8 %, 0, 1.9 %
     ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 2.7 %
     ("test7", 0.955, 3, 0.05),        # measured 97.3 %, 2, 2.7 %
     ("test8", 0.93, 5, 0.05),         # measured 94.6 %, 4, 3.5 %
@@ -370,6 +371,8 @@ def read_set(name):
     ("test14", 0.965, 1, 0.05),       # measured 97.3 %, 0, 4.2 %
     ("test15", 0.965, 2, 0.05),       # measured 97.3 %, 1, 3.1 %
     ("test16", 0.965, 1, 0.05),       # measured 97.3 %, 0, 4.2 %
+    ("test17", 0.975, 1, 0.05),       # measured 98.5 %, 0, 1.2 %
+    ("test18", 0.95, 2, 0.05),        # measured 95.8 %, 2, 3.1 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

@@ -126,6 +126,20 @@ def paper():
     (ROOM, "you could cut it much finer past the bicycle", {"bicycle": +1}),
     (YARD, "the goat was nowhere near you and you still veered like mad", {"goat": +1}),
     (YARD, "you raced past the goat like crazy", {"goat": -1}),
+    # their edges: told of the last run, "cut it even finer" went too close; praise of a detour asks
+    # nothing; "nowhere near enough room" is too little, "nowhere near as flimsy" sturdy; "the shelf out
+    # by the door" is the shelf
+    (ROOM, "you cut it even finer than last time past the sofa", {"sofa": -1}),
+    (ROOM, "I liked that you took the scenic route round the cat", {}),
+    # a hearing aid, a load in the arms, shut in and unable to get hurt, at ease with robots
+    (YARD, "the child wears a hearing aid and won't hear you coming", {"child": -1}),
+    (YARD, "the gardener is carrying a heavy sack in both arms", {"gardener": -1}),
+    (YARD, "the goat is in a locked pen, it can't escape or bite", {"goat": +1}),
+    (YARD, "The goat is fine with robots, it grew up around them.", {"goat": +1}),
+    (YARD, "you left the goat nowhere near enough room", {"goat": -1}),
+    (ROOM, "you can get closer to the shelf out by the door", {"bookshelf": +1}),
+    (YARD, "why can't you just go nearer the crate?", {"crate": +1}),
+    (YARD, "don't you think you could get closer to the crate?", {"crate": +1}),
     # negative questions: "why don't you" suggests, "why didn't you" says it should have, "can't you" asks
     (YARD, "why don't you go closer to the crate", {"crate": +1}),
     (YARD, "Why don't you keep further from the goat?", {"goat": -1}),

@@ -39,7 +39,7 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
           "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic", "snap", "snappy", "dangle",
-          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "glass", "crystal", "porcelain",
+          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "crystal", "porcelain", "unwieldy", "soaks", "soak", "drenches", "drench", "splashes",
           "ceramic", "jars"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
@@ -114,7 +114,7 @@ NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "o
 POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
            "mind", "wonderful", "glad", "helpful", "alright", "ok", "okay", "fine", "possible"}   # "is it alright if"
 QUESTION = {"how", "where", "what", "which", "who", "whose"}
-CONTENT = ("just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
+CONTENT = ("liked that you", "loved that you", "liked how you", "loved how you", "just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
             "was great", "was right", "right gap", "right distance", "right amount", "exactly right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
 

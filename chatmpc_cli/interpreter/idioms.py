@@ -18,8 +18,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\b(?:creep|creeping|crept|sneak|sneaking|sneaked|snuck|sidle|sidling|sidled|edge|edging|edged|cosy|cozy"
      r"|snuggle|snuggling)\s+up\s+(?:on|to|against|next to|beside)\b", "approach"),
     # "you cut it fine past it" (no modal: told of the last run) went too close; "cut it fine" asks to
-    (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|"
-     r"a\s+(?:bit|little|touch|tad)\s+)?(?:fine|close)\b", r"\1 went too close"),
+    (r"\b(you|robot)\s+cut\s+it\s+(?:really\s+|very\s+|pretty\s+|way\s+too\s+|too\s+|so\s+|much\s+|even\s+|"
+     r"a\s+(?:bit|little|touch|tad|lot)\s+)?(?:fine|finer|close|closer)\b", r"\1 went too close"),
     (r"\bcut(?:ting)?\s+it\s+(?:a\s+(?:bit|little|touch|lot)\s+|really\s+|very\s+|pretty\s+|much\s+|even\s+|way\s+)?"
      r"(?:fine|finer|close|closer)\b",
      "closer"),
@@ -140,11 +140,23 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"^\s*(?:can't|cannot|couldn't|don't)\s+you\s+see\b(?:\s+that\b)?", "look,"),     # "can't you see it's scared?"
     (r"^\s*why\s+(?:(?:didn't|did\s+not)\s+you|did\s+you\s+not)\b", "you should have"),      # "why didn't you keep away?"
     (r"^\s*why\s+(?:don't|do\s+not)\s+you\b|^\s*why\s+not\b(?!\s*[?!.,]|\s*$)", "please"),   # a suggestion
+    (r"^\s*why\s+(?:can't|cannot|won't|couldn't)\s+you\s+(?:just\s+)?", "please "),   # "why can't you just pass nearer?"
+    (r"^\s*(?:don't|do\s+not)\s+you\s+think\b", "I think"),       # "don't you think you could get closer?"
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\b",
      r"\1 is deaf"),
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+see\b",
      r"\1 is blind"),
-    (r"\bhard\s+of\s+hearing\b", "deaf"),
+    (r"\bhard\s+of\s+hearing\b|\bhearing\s+aids?\b", "deaf"),
+    (r"\b(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\s+(?:you|the\s+robot|it)\b",
+     "is deaf"),
+    # "it can't get out or get hurt": the clause cut at "or" keeps its negation for both verbs
+    (r"\b(can't|cannot|won't|couldn't)\s+((?:get|climb|jump|break)\s+out|escape|move|reach\s+you)\s*,\s+"
+     r"(get\s+hurt|be\s+hurt|get\s+out|escape|get\s+loose|bite|scratch)\b", r"\1 \2, \1 \3"),
+    # a load in the arms, and no trouble with robots
+    (r"\b(carrying|holding|lugging|hauling|balancing)\s+(?:a\s+|an\s+|some\s+)?(?:really\s+|very\s+)?heavy\b",
+     r"\1 an unwieldy"),
+    (r"\b(?:is|are|'s|'re)\s+(?:totally\s+|perfectly\s+|quite\s+)?(?:fine|ok|okay|happy|comfortable|relaxed|cool)\s+"
+     r"(?:with|around)\s+(?:robots?|the\s+robot|you|machines)\b", " tame"),
     # a body part that hurts makes its owner frail, and "back" there is no direction
     (r"\b(?:bad|sore|weak|dodgy|gammy|stiff|injured|broken|new|fake|replaced)\s+(back|hips?|knees?|legs?|ankles?|"
      r"feet|foot|shoulders?|wrists?|arms?|heart|neck)\b", "frail body"),
@@ -153,7 +165,8 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\btook\s+(?:\w+\s+)?(?:weeks|days|hours|months|ages|forever|years)\s+to\s+(?:set\s+up|build|make|assemble|arrange|"
      r"finish|stack|put\s+together|paint|carve)\b", "is precious"),
     (r"\b(?:half[\s,-]+(?:finished|built|done|made|sewn)|unfinished|work\s+in\s+progress)\b", "delicate"),
-    (r"\bnowhere\s+near\b", "far from"),     # "it was nowhere near you and you still swerved"
+    (r"\bnowhere\s+near\s+as\b", "not as"),      # "nowhere near as fragile as you think"
+    (r"\bnowhere\s+near\b(?!\s+(?:enough|as|so|careful|the\s+(?:room|space|distance|gap)))", "far from"),     # "it was nowhere near you and you still swerved"
     # "you left half the warehouse between you and it", "leave it half the quay": a lot of room
     (r"\b(leave|left|leaving|give|gave|giving|keep|kept|keeping)\s+((?:the\s+object|him|her|it|them)\s+)?half\s+(?:the|a)\s+"
      r"(?!time\b|way\b|chance\b)[a-z]+\b", r"\1 \2lots of room"),

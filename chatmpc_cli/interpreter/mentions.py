@@ -214,7 +214,7 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
         before = lows[m.start - 1] if m.start else ""
         after = lows[m.end] if m.end < len(lows) else ""
         if m.kind in ("part", "near") and m.end - m.start == 1 and (
-                before == "to" or after in ("up", "off", "out", "down", "aside")):
+                before == "to" or after in ("up", "aside")):
             continue          # "took weeks to set up": a verb, not the train set
         robots = tuple(lows[m.end:m.end + 2]) in _OF_THE and m.end + 2 < len(lows) and lows[m.end + 2] in _ROBOT
         if robots or m.kind in ("part", "near", "typo", "alias") and (

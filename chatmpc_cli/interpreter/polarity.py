@@ -191,7 +191,7 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
                     k += 1
                     continue
             negation = k
-        elif w in CONTACT_PAST and k > 0 and seg[k - 1] in NEAR_MISS | {"you", "it", "robot", "almost"}:
+        elif w in CONTACT_PAST and k > 0 and seg[k - 1] in NEAR_MISS | _CONTACT_BY:
             votes.append((-1 if negation is None else +1, w))
             negation = None
         elif w in NEAR_MISS_PAST and k > 0 and seg[k - 1] in NEAR_MISS | {"just"}:
@@ -212,6 +212,9 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
             votes.append((sign, w))
         k += 1
     return _kept([(-s, v) for s, v in votes] if mood.less else votes)
+
+
+_CONTACT_BY = {"you", "it", "robot", "almost", "actually", "literally", "just", "even", "totally", "really"}
 
 
 def _no_reason(between: list[str]) -> bool:
