@@ -39,15 +39,15 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "polished", "lacquered", "newborn", "hatched", "hatchling", "chicks", "babies", "infant", "crush",
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
           "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic", "snap", "snappy", "dangle",
-          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "crystal", "porcelain", "unwieldy", "soaks", "soak", "drenches", "drench", "splashes",
-          "ceramic", "jars"}
+          "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "crystal", "porcelain", "ceramic",
+          "jars", "unwieldy", "soak", "soaks", "drench", "drenches", "splashes"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
 # in a comparison after a complaint ("around it like it was a bomb"): too careful
 DREAD = {"bomb", "bombs", "glass", "egg", "eggs", "eggshells", "explode", "explodes", "poison", "poisonous", "lava",
-         "plague", "contagious", "alive", "landmine", "mine", "grenade", "nitroglycerin", "china", "porcelain", "fire", "flames",
-         "radioactive"}
+         "plague", "contagious", "alive", "landmine", "mine", "grenade", "nitroglycerin", "china", "porcelain",
+         "fire", "flames", "radioactive"}
 STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable", "bolted", "screwed", "fixed",
            "heavy", "worn", "ignore", "forget", "durable", "resilient", "anchored", "immovable", "junk", "wreck",
            "thrown", "disposable", "replaceable", "cheap", "worthless", "broken", "scrap", "harmless", "inert",
@@ -114,7 +114,8 @@ NOT_SPACE = {"the", "this", "that", "living", "dining", "bed", "whole", "my", "o
 POLITE = {"appreciate", "grateful", "lovely", "nice", "great", "prefer", "like", "love", "happy", "good", "better",
            "mind", "wonderful", "glad", "helpful", "alright", "ok", "okay", "fine", "possible"}   # "is it alright if"
 QUESTION = {"how", "where", "what", "which", "who", "whose"}
-CONTENT = ("liked that you", "loved that you", "liked how you", "loved how you", "just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
+CONTENT = ("liked that you", "loved that you", "liked how you", "loved how you",
+           "just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
             "was great", "was right", "right gap", "right distance", "right amount", "exactly right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
 
@@ -135,10 +136,7 @@ LIKING = {"would", "i'd", "you'd", "we'd", "they'd", "i", "you", "we", "they", "
           "feel", "looks", "look", "seems", "seem", "things", "something"}
 # after a negation these cancel it: "never pass it without room", "don't stop giving it room"
 CANCELLING_NEGATORS = {"without", "stop", "quit", "stopping"}
-# avoiding done "like crazy" was too much of it; a yes/no question; "there is no (good) reason (for you) not to"
+# avoiding done "like crazy" was too much of it; the first word of a yes/no question
 AVOIDING = {"swerved", "swerve", "swerving", "veered", "veer", "veering", "dodged", "dodging", "avoided", "avoiding",
             "detoured", "circled", "steered", "zigzagged", "ducked"}
 YES_NO = {"is", "are", "was", "were", "does", "did", "has"}
-REASONS = {"reason", "need", "point", "excuse", "cause"}
-REASON_FILL = REASONS | {"why", "for", "you", "it", "the", "robot", "to", "should", "would", "could", "can",
-                         "at", "all", "real", "good", "whatsoever"}

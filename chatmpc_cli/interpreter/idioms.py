@@ -135,12 +135,16 @@ _REWORDED: tuple[tuple[str, str], ...] = (
      r"\b(?:you\s+)?(?:can't|cannot|can\s+not|won't|will\s+not)\s+(?:knock|tip|topple|push)\s+(the\s+object|it|him|her|"
      r"them)\s+(?:over|down)\b(?![^.;!?]*(?:\bwould\b|\bwill\b|'ll\b|\bfull\s+of\b|\bor\s+else\b))",
      r"\1\2 is rock solid"),
+    # "there's no (good) reason (for you) not to": the two negations cancel, for both heads
+    (r"\bno\s+(?:good\s+|real\s+)?(?:reason|need|point|excuse|cause)\s+(?:at\s+all\s+|whatsoever\s+)?(?:why\s+)?"
+     r"(?:for\s+)?(?:(?:you|it|the\s+robot)\s+)?(?:(?:should|would|could|can)\s+)?not\s+(?:to\s+)?", "reason to "),
     # "can't you go a bit closer?" asks for it
     (r"^\s*(?:can't|cannot|couldn't|could\s+not|won't|wouldn't)\s+you\b(?!\s+see\b)", "can you"),
     (r"^\s*(?:can't|cannot|couldn't|don't)\s+you\s+see\b(?:\s+that\b)?", "look,"),     # "can't you see it's scared?"
-    (r"^\s*why\s+(?:(?:didn't|did\s+not)\s+you|did\s+you\s+not)\b", "you should have"),      # "why didn't you keep away?"
+    # "why didn't you keep away?" says it should have
+    (r"^\s*why\s+(?:(?:didn't|did\s+not)\s+you|did\s+you\s+not)\b", "you should have"),
     (r"^\s*why\s+(?:don't|do\s+not)\s+you\b|^\s*why\s+not\b(?!\s*[?!.,]|\s*$)", "please"),   # a suggestion
-    (r"^\s*why\s+(?:can't|cannot|won't|couldn't)\s+you\s+(?:just\s+)?", "please "),   # "why can't you just pass nearer?"
+    (r"^\s*why\s+(?:can't|cannot|won't|couldn't)\s+you\s+(?:just\s+)?", "please "),   # "why can't you pass nearer?"
     (r"^\s*(?:don't|do\s+not)\s+you\s+think\b", "I think"),       # "don't you think you could get closer?"
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\b",
      r"\1 is deaf"),
@@ -162,11 +166,12 @@ _REWORDED: tuple[tuple[str, str], ...] = (
      r"feet|foot|shoulders?|wrists?|arms?|heart|neck)\b", "frail body"),
     (r"\bso\s+much\s+as\b", "even"),      # "if you so much as touch it"
     # work that took long to make, and work not finished, is easily spoilt
-    (r"\btook\s+(?:\w+\s+)?(?:weeks|days|hours|months|ages|forever|years)\s+to\s+(?:set\s+up|build|make|assemble|arrange|"
-     r"finish|stack|put\s+together|paint|carve)\b", "is precious"),
+    (r"\btook\s+(?:\w+\s+)?(?:weeks|days|hours|months|ages|forever|years)\s+to\s+(?:set\s+up|build|make|assemble|"
+     r"arrange|finish|stack|put\s+together|paint|carve)\b", "is precious"),
     (r"\b(?:half[\s,-]+(?:finished|built|done|made|sewn)|unfinished|work\s+in\s+progress)\b", "delicate"),
     (r"\bnowhere\s+near\s+as\b", "not as"),      # "nowhere near as fragile as you think"
-    (r"\bnowhere\s+near\b(?!\s+(?:enough|as|so|careful|the\s+(?:room|space|distance|gap)))", "far from"),     # "it was nowhere near you and you still swerved"
+    # "it was nowhere near you and you still swerved"; not "nowhere near enough room"
+    (r"\bnowhere\s+near\b(?!\s+(?:enough|as|so|careful|the\s+(?:room|space|distance|gap)))", "far from"),
     # "you left half the warehouse between you and it", "leave it half the quay": a lot of room
     (r"\b(leave|left|leaving|give|gave|giving|keep|kept|keeping)\s+((?:the\s+object|him|her|it|them)\s+)?half\s+(?:the|a)\s+"
      r"(?!time\b|way\b|chance\b)[a-z]+\b", r"\1 \2lots of room"),

@@ -34,9 +34,8 @@ from dataclasses import dataclass
 from .cues import (  # the words this layer reads
     AVOIDING, AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT,
     COPULA, DISPOSE, DREAD, EXCESS_CLAUSE, EXCESS_NEXT, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS, MODIFIED,
-    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, REASON_FILL,
-    REASONS, RECKLESS, ROOM, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS,
-    WORRY, YES_NO,
+    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, RECKLESS,
+    ROOM, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY, YES_NO,
 )
 from .idioms import plain
 
@@ -180,9 +179,8 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
             negation = None
         elif w in CANCELLING_NEGATORS and negation is not None:
             negation = None      # "never pass it without room", "don't stop giving it room": the two cancel
-        elif w == "not" and negation is not None and (k - negation == 1 and seg[negation] == "not"
-                                                      or _no_reason(seg[negation + 1:k])):
-            negation = None      # "don't NOT give it room", "there's no reason not to": the two cancel
+        elif w == "not" and negation is not None and k - negation == 1 and seg[negation] == "not":
+            negation = None      # "don't NOT give it room": the two cancel
         elif w in NEGATORS:
             if w in ("avoid", "avoiding"):
                 votes.append((-1 if negation is None and not excess else +1, w))
@@ -217,11 +215,6 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
 _CONTACT_BY = {"you", "it", "robot", "almost", "actually", "literally", "just", "even", "totally", "really"}
 
 
-def _no_reason(between: list[str]) -> bool:
-    """The words between "no" and "not" in "there's no (good) reason (for you) not to"."""
-    return any(w in REASONS for w in between) and all(w in REASON_FILL for w in between)
-
-
 def _kept(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
     """A worry outvotes the rest ("nervous near it"); a place word ("near") counts only alone."""
     if any(w in WORRY for _, w in votes):
@@ -247,8 +240,7 @@ class _Mood:
     def of(cls, seg: list[str], request: bool) -> "_Mood":
         pairs = list(zip(seg, seg[1:]))
         modal = any(w in MODALS for w in seg)
-        excess = any(w in EXCESS_CLAUSE and not (w == "why" and k and seg[k - 1] in REASONS)
-                     for k, w in enumerate(seg)) or any(
+        excess = any(w in EXCESS_CLAUSE for w in seg) or any(
             a in EXCESS_NEXT and (_base(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
         ) or any(a == "than" and b in THAN_NEEDED for a, b in pairs)
         return cls(less=any(w in LESS for w in seg),

@@ -65,9 +65,6 @@ def _plain(word: str) -> str:
 
 _NEG_DROP = re.compile(r"\b(?:do|does|did)\s+not\b|\b(?:don|doesn|didn)['\u2019]t\b|\bdont\b|\bnever\b|\bnot\b|\bno\b",
                        re.IGNORECASE)
-_NO_REASON_NOT = re.compile(r"\bno\s+(?:good\s+|real\s+)?(?:reason|need|point|excuse)\s+(?:why\s+)?(?:for\s+)?"
-                            r"(?:(?:you|it|the\s+robot)\s+)?(?:(?:should|would|could|can)\s+)?not\s+(?:to\s+)?",
-                            re.IGNORECASE)
 _NEG_VERB = re.compile(r"\b(\w+?)n['\u2019]t\b", re.IGNORECASE)
 _NEG_IRREGULAR = {"wo": "will", "ca": "can", "sha": "shall"}
 
@@ -79,7 +76,6 @@ def strip_negation(text: str) -> tuple[str, bool]:
     the fact that it was negated, so "don't go near" and "go near" are told
     apart even where the sentence embedding hardly differs.
     """
-    text = _NO_REASON_NOT.sub("reason to ", text)       # "no reason not to": the two cancel
     out, n1 = _NEG_DROP.subn(" ", text)
     out, n2 = _NEG_VERB.subn(lambda m: _NEG_IRREGULAR.get(m.group(1).lower(), m.group(1)), out)
     out = " ".join(out.split())
