@@ -199,7 +199,7 @@ def _on_dask(settings, environments, order, on_done, on_failed, workers, schedul
     futures = []
     try:
         if workers:
-            cluster = _local_cluster(LocalCluster, workers, logging.ERROR)
+            cluster = _local_cluster(LocalCluster, workers, logging.CRITICAL)
             client = Client(cluster)
         else:
             try:
@@ -237,14 +237,21 @@ def _on_dask(settings, environments, order, on_done, on_failed, workers, schedul
 
 def _local_cluster(LocalCluster, workers: int, log_level: int):
     """A LocalCluster whose worker processes ignore SIGINT: Ctrl-C at the terminal reaches the
-    whole process group, and only this process should act on it (by shutting the cluster down)."""
+    whole process group, and only this process should act on it (by shutting the cluster down).
+
+    Its logs are kept below ``log_level``: a task's error reaches the client with its future,
+    while a worker whose heartbeat finds the scheduler already gone (the usual race when a
+    stopped study shuts its cluster down) would otherwise print a traceback.  No dashboard,
+    and the scheduler's HTTP routes listen on a free port of 127.0.0.1, not on the fixed
+    8787 that another study or program may hold (which printed a warning)."""
     import signal
 
     main = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                            dashboard_address=None, silence_logs=log_level)
+                            dashboard_address=None, silence_logs=log_level,
+                            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     finally:
         if main:
             signal.signal(signal.SIGINT, previous)

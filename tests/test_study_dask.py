@@ -139,8 +139,24 @@ def test_a_killed_study_resumes_and_gives_the_same_record(tmp_path, reference):
     assert (tmp_path / "resumed.json").read_bytes() == reference
 
 
+def _hold_port(port: int):
+    """A socket listening on 127.0.0.1:port, or None when something else holds it already."""
+    import socket
+
+    held = socket.socket()
+    try:
+        held.bind(("127.0.0.1", port))
+        held.listen()
+    except OSError:
+        held.close()
+        return None
+    return held
+
+
 def test_ctrl_c_keeps_the_finished_users_and_shuts_the_cluster_down(tmp_path):
+    """Dask's usual port 8787 is held meanwhile: the cluster must neither need it nor warn."""
     out = tmp_path / "stopped"
+    held = _hold_port(8787)
     process = _study_process(out, "--workers", "1")
     try:
         _wait(lambda: _lines(out / "users.jsonl") >= 2 or process.poll() is not None, 180, "two users")
@@ -149,8 +165,11 @@ def test_ctrl_c_keeps_the_finished_users_and_shuts_the_cluster_down(tmp_path):
         _, stderr = process.communicate(timeout=90)
     finally:
         _stop(process)
+        if held is not None:
+            held.close()
     assert process.returncode == 130, stderr
     assert "interrupted:" in stderr and "--resume continues" in stderr and "Traceback" not in stderr
+    assert "8787" not in stderr, stderr
     kept = [json.loads(line) for line in (out / "users.jsonl").read_text().splitlines()]
     assert len(kept) >= 2 and len({u["index"] for u in kept}) == len(kept)
 
