@@ -323,7 +323,7 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv",
-        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 19)}}
+        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 21)}}
 
 
 def read_set(name):

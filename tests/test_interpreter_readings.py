@@ -151,6 +151,30 @@ def paper():
     (ROOM, "the sofa is one of a kind", {"sofa": -1}),
     (ROOM, "be gentle around all of it", {"cat": -1, "sofa": -1, "bookshelf": -1, "bicycle": -1}),
     (YARD, "is the crate the one that came from the farm?", {}),
+    # "the rest" leaves out a type named by its kind ("the animal"), with or without a comma
+    (YARD, "give the animal some space; everything else you can brush past",
+     {"goat": -1, "child": +1, "crate": +1, "gardener": +1}),
+    (YARD, "keep clear of the animal and the rest you can skim", {"goat": -1, "child": +1, "crate": +1, "gardener": +1}),
+    (YARD, "keep away from the goat and the rest too", {"goat": -1, "child": -1, "crate": -1, "gardener": -1}),
+    # at ease, and told to be: relaxing around it, used to robots, well trained, never off its bed
+    (PARLOUR, "you can relax a little around the flower bucket", {"flower bucket": +1}),
+    (PARLOUR, "please don't relax near the orchid", {"orchid": -1}),
+    (PARLOUR, "the nurse is really familiar with robots", {"nurse": +1}),
+    (PARLOUR, "the dog is well-behaved", {"dog": +1}),
+    (PARLOUR, "the dog is not well trained", {"dog": -1}),
+    (PARLOUR, "the dog never leaves its basket", {"dog": +1}),
+    # stress, ears covered, paint not dry, "one scuff spoils it", broken glass: hazards and frailty
+    (YARD, "the goat gets anxious around machines", {"goat": -1}),
+    (YARD, "the gardener has earmuffs on", {"gardener": -1}),
+    (ROOM, "the bookshelf's varnish isn't dry yet", {"bookshelf": -1}),
+    (ROOM, "one scuff spoils the sofa's leather", {"sofa": -1}),
+    (ROOM, "there's broken glass under the sofa", {"sofa": -1}),
+    # skipping the detour goes closer, not skipping it does not; "skip the chatter" is no skip;
+    # a wh-question with no distance word asks for nothing
+    (YARD, "skip the long way round the crate", {"crate": +1}),
+    (YARD, "don't skip the detour around the goat", {"goat": -1}),
+    (("skip", "pallet", "driver"), "skip the chatter and get going", {}),
+    (PARLOUR, "which nurse is on duty tonight?", {}),
 ])
 def test_readings(paper, types, prompt, expected):
     marker = dict(paper.with_types(types).extract(prompt).marker)

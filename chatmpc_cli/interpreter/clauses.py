@@ -32,6 +32,8 @@ _SINGULAR_VERBS = {"is", "was", "has", "needs", "does", "seems", "looks", "gets"
                    "hasn't", "doesn't", "needn't"}
 _MODALS = {"can", "could", "should", "must", "may", "might", "will", "would", "can't", "cannot", "won't",
            "shouldn't", "wouldn't", "couldn't", "mustn't"}
+# words that open a clause after a word for the others ("... and the rest you can pass", "... can be")
+_OTHERS_CLAUSE = {"you", "u", "we", "are", "get", "seem", "look", "need", "needn't", "don't"} | _MODALS
 _LIST_END = {"", ",", ":", "and", "or", "nor", "&", "as", "too", "both", "all", "please", "alike", "\u2014", "-", ")"}
 _BARE_WORDS = {"the", "a", "an", "both", "my", "your", "our", "his", "her", "its", "their", "this", "that",
                "these", "those", "too", "also", "as", "well", "either", "neither", "nor", "of", "with",
@@ -119,7 +121,7 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
             continue
         if _HARD.match(tok.text):
             close(k, "", hard=True)
-        elif tok.text in _SOFT_PUNCT or tok.low in _SPLIT_WORDS:
+        elif tok.text in _SOFT_PUNCT and not _in_word(tokens, k) or tok.low in _SPLIT_WORDS:
             close(k, tok.low if tok.low in _SPLIT_WORDS else tok.text, False)
     close(len(tokens), "", True)
 
@@ -184,15 +186,23 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
     return out, mentions
 
 
+def _in_word(tokens: list[_Token], k: int) -> bool:
+    """Is token k the hyphen of a hyphenated word ("well-behaved"), not a dash between clauses?"""
+    return (tokens[k].text == "-" and 0 < k < len(tokens) - 1 and tokens[k - 1].end == tokens[k].start
+            and tokens[k + 1].start == tokens[k].end and tokens[k - 1].text[-1:].isalpha()
+            and tokens[k + 1].text[:1].isalpha())
+
+
 def _own_subject(tokens: list[_Token], first: int, after: str, comma: bool, in_mention: dict[int, Mention],
                  others: bool = False) -> bool:
     """Is the second of two types joined by ", and" the subject of a clause of its own?  Only after
     a clause with words of its own before the first ("keep away from the baker, and the mixer can
     be passed closer"; not "both the baker, and the mixer, need room").  When the second is a word
     for the others, any words after it will do ("careful with the baker, and the rest you can pass
-    closer"; not "careful with the baker, and the rest too")."""
-    if not comma:
-        return False
+    closer"; not "careful with the baker, and the rest too"), and then even without the comma
+    when a subject or a modal follows ("... and the rest you can pass closer")."""
+    if not comma and not (others and after in _OTHERS_CLAUSE):
+        return False          # "careful with the dogs and the rest you can go closer to" needs no comma
     if others and (after in _LIST_END or _HARD.match(after)):
         return False
     if not others and after not in _SINGULAR_VERBS | _MODALS:

@@ -22,7 +22,8 @@ CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "
          "fuss", "tiptoe", "tiptoeing", "shy", "timid", "care", "hesitant", "nervous", "scared", "afraid",
          "worried", "frightened", "dangerous", "risky", "fright", "fear", "scares", "scare", "frightens",
          "terrifies", "terrified", "unnerves", "alarms", "bother", "bothers", "panic", "panics", "scary",
-         "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches"}
+         "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches",
+         "stressed", "anxious", "agitated", "edgy"}
 # what the type is like: only negation turns these around ("it isn't fragile"); read with their plurals
 # ("syringes", polarity._said_of)
 FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
@@ -58,7 +59,8 @@ STURDY = {"sturdy", "solid", "robust", "tough", "indestructible", "unbreakable",
 FRAIL_VERBS = {"break", "hurt", "harm", "damage", "scratch", "tip", "topple", "spill", "disturb", "wake", "upset",
                 "startle", "spook"}
 WORRY = {"nervous", "scared", "afraid", "worried", "frightened", "fear", "fright", "dangerous", "risky", "scares",
-          "frightens", "terrifies", "terrified", "unnerves", "alarms", "bothers", "panics", "scary"}
+          "frightens", "terrifies", "terrified", "unnerves", "alarms", "bothers", "panics", "scary", "stressed",
+          "anxious", "agitated", "edgy"}
 CONTACT = {"touch", "bump", "hit", "scrape", "graze", "knock", "crash", "rub", "tap", "nudge", "ram", "clip",
             "touching", "bumping", "hitting", "scraping", "grazing", "knocking", "crashing", "rubbing", "tapping"}
 CONTACT_PAST = {"touched", "bumped", "hit", "scraped", "grazed", "knocked", "crashed", "rubbed", "tapped",

@@ -22,6 +22,7 @@ from .mentions import Mention, _english_words, find_mentions, own_words_dropped
 from .nouns import NounMatcher
 from .ellipsis import comparative, ellipsis
 from .polarity import polarity
+from .several import others_named_apart
 from .reading import (CONFIDENCE_THRESHOLD, MARGIN_THRESHOLD, Clause, Intent, Interpretation, Reading,
                       alternatives, below, direction, question)
 from .text import APOSTROPHES, _tokenize, check_prompt, correct_spelling, strip_negation
@@ -149,7 +150,7 @@ class Interpreter:
             mentions = own_words_dropped(mentions, [t.low for t in _tokenize(text)],
                                          lexical.is_body_part if lexical is not None else None,
                                          lexical.apart_from_a_thing if lexical is not None else None)
-        return mentions
+        return others_named_apart(mentions)
 
     def extract(self, prompt: str) -> Intent:
         """f_int: the update marker of a prompt, with a note saying why, its confidence,

@@ -64,8 +64,12 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"(?:you|robots?|the\s+robot|it|machines|them|being\s+passed)\b", " tame"),
     (r"\b(?:weighs|weighing|weigh)\s+(?:over\s+|more\s+than\s+|about\s+|around\s+|like\s+)?(?:a\s+)?[a-z0-9]+(?:\s+[a-z]+)?\s+"
      r"(?:kilos|kilograms|kg|pounds|lbs|tons|tonnes)\b", "is heavy"),
-    (r"\b(?:one|a\s+single|a\s+tiny|the\s+slightest|any)\s+(?:bump|knock|touch|nudge|tap|jolt|wobble)\s+"
-     r"(?=and\b|would\b|will\b|could\b|might\b|brings\b|,)", "fragile "),
+    (r"\b(?:one|a\s+single|a\s+tiny|the\s+slightest|any)\s+(?:bump|knock|touch|nudge|tap|jolt|wobble|smudge|smear|"
+     r"scratch|scuff|splash|drop)\s+(?=and\b|would\b|will\b|could\b|might\b|brings\b|ruins\b|wrecks\b|spoils\b|"
+     r"destroys\b|,)", "fragile "),
+    # "relax a bit around the glue pot": be less careful there
+    (r"\b(?:relax|relaxing|loosen\s+up|chill\s+out)\s+(?:a\s+(?:bit|little|touch|tad)\s+|a\s+little\s+bit\s+)?"
+     r"(?=(?:around|round|near|by|with|about|past)\b)", "be less careful "),
     (r"\b(?:bring|brings|bringing|brought)\s+(?:it|them|the\s+whole\s+thing|everything)\s+(?:all\s+)?(?:crashing\s+)?down\b",
      "collapse"),
     # a minimizer: "it's just a suitcase", "they're just barrels", "only an old box" -- it does not matter much
@@ -124,6 +128,9 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\bcould(?:n't|\s+not)\s+care\s+less\s+(?=how|if|whether|when|where|about\s+(?:the\s+)?(?:robot|robots|you|it|"
      r"machines|being|distance|gap|space))", "does not mind "),
     (r"\bgive\s+way\s+to\b", "make room for"),
+    (r"\b(?:(don't|do\s+not|never)\s+)?(?:skip|drop|ditch|lose|cut\s+out|forget)\s+(?:the|that|this|your|all\s+the)\s+"
+     r"(?:big\s+|huge\s+|wide\s+)?(?:detours?|swerves?|arcs?|loops?|long\s+way\s+round)\b",
+     lambda m: "still make a detour" if m.group(1) else "no detour"),     # "skip the detour around it"
     # what no push moves ("you couldn't knock the object over if you tried"), what cannot hear or see
     (r"\b(?:you\s+)?(?:couldn't|could\s+not)\s+(?:knock|tip|topple|budge|shift|move)\s+(the\s+object|it|him|her|them)"
      r"(?:\s+(?:over|down))?(?:\s+(?:even\s+)?if\s+you\s+tried)?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)",
@@ -151,6 +158,19 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(it|he|she|they|object)\s+(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+see\b",
      r"\1 is blind"),
     (r"\bhard\s+of\s+hearing\b|\bhearing\s+aids?\b", "deaf"),
+    # what covers the ears: "wearing ear defenders", "has headphones on"
+    (r"(?:\b(?:is|are|was|were)\s+|'s\s+|'re\s+)?\b(?:wearing|wears|wear|has|have|had|got)\s+(?:(?:his|her|their|a\s+pair\s+of|"
+     r"big|noise[\s-]cancell?ing)\s+)*(?:ear\s*(?:defenders|plugs|muffs|protectors|protection)|headphones|earphones|"
+     r"ear\s*buds|headset)(?:\s+(?:on|in))?\b", " is deaf"),
+    # what is not dry yet smudges: "the canvas hasn't dried yet"
+    (r"\b(?:hasn't|has\s+not|haven't|have\s+not|isn't|is\s+not|aren't|not)\s+(?:quite\s+|fully\s+|completely\s+)?"
+     r"(?:dried|dry|set|cured)(?:\s+(?:yet|out))?\b", " is delicate"),
+    (r"\bbroken\s+(?:glass|bottles?|shards?|crockery|tiles)\b", "sharp shards"),     # a hazard, not junk
+    # who never leaves its bed stays put
+    (r"\b(?:never|rarely|hardly\s+ever|doesn't|does\s+not|won't|will\s+not)\s+(?:even\s+)?(?:gets?|moves?|leaves?|"
+     r"stirs?)\s+(?:up\s+)?(?:from|off|out\s+of)?\s*(?:its|his|her|their|the)\s+(?:bed|basket|mat|spot|place|"
+     r"cushion|blanket|crate|corner|perch|rock)\b", "stays calm"),
+    (r"\b(?:very\s+|really\s+|so\s+)?(?:well[\s-]trained|well[\s-]behaved|obedient)\b", "tame"),
     (r"\b(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\s+(?:you|the\s+robot|it)\b",
      "is deaf"),
     # "it can't get out or get hurt": the clause cut at "or" keeps its negation for both verbs
@@ -159,8 +179,9 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     # a load in the arms, and no trouble with robots
     (r"\b(carrying|holding|lugging|hauling|balancing)\s+(?:a\s+|an\s+|some\s+)?(?:really\s+|very\s+)?heavy\b",
      r"\1 an unwieldy"),
-    (r"\b(?:is|are|'s|'re)\s+(?:totally\s+|perfectly\s+|quite\s+)?(?:fine|ok|okay|happy|comfortable|relaxed|cool)\s+"
-     r"(?:with|around)\s+(?:robots?|the\s+robot|you|machines)\b", " tame"),
+    (r"\b(?:is|are|'s|'re)\s+(?:totally\s+|perfectly\s+|quite\s+|very\s+|really\s+|so\s+)?(?:fine|ok|okay|happy|"
+     r"comfortable|relaxed|cool|experienced|familiar|great|good)\s+(?:with|around)\s+(?:robots?|the\s+robot|you|machines)\b",
+     " tame"),
     # a body part that hurts makes its owner frail, and "back" there is no direction
     (r"\b(?:bad|sore|weak|dodgy|gammy|stiff|injured|broken|new|fake|replaced)\s+(back|hips?|knees?|legs?|ankles?|"
      r"feet|foot|shoulders?|wrists?|arms?|heart|neck)\b", "frail body"),

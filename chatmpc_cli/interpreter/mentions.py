@@ -192,6 +192,11 @@ def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Seq
             and _edit_distance(window[-1], words[-1], 1) == 1)
 
 
+# a type's name said as the verb of an order: first in its clause, then a determiner
+_CLAUSE_OPENERS = {"", ".", "!", "?", ";", ",", "please", "just", "and", "then", "so", "don't", "never"}
+_DETERMINERS_AFTER_VERB = {"the", "a", "an", "this", "that", "these", "those", "my", "our", "all"}
+
+
 def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
                       body_part: Callable[[str], bool] | None = None,
                       no_thing: Callable[[str], bool] | None = None) -> list[Mention]:
@@ -216,6 +221,9 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
         if m.kind in ("part", "near") and m.end - m.start == 1 and (
                 before == "to" or after in ("up", "aside")):
             continue          # "took weeks to set up": a verb, not the train set
+        if m.end - m.start == 1 and before in _CLAUSE_OPENERS and after in _DETERMINERS_AFTER_VERB \
+                and not lows[m.start].endswith("s"):
+            continue          # "skip the small talk": a verb that opens an order, not the skip
         robots = tuple(lows[m.end:m.end + 2]) in _OF_THE and m.end + 2 < len(lows) and lows[m.end + 2] in _ROBOT
         if robots or m.kind in ("part", "near", "typo", "alias") and (
                 before == "your" or before in _OWNERS and body_part is not None and body_part(m.text)):

@@ -283,6 +283,15 @@ def _comparison(before: list[str], compared: list[str]) -> list[tuple[int, str]]
     return []
 
 
+def _wh_question(words: list[str]) -> bool:
+    """A wh-question ("what shampoo ...", "how many candles ..."), not an exclamation ("what a
+    waste", "how silly")."""
+    if words[0] not in QUESTION or len(words) < 2 or words[1] in ("a", "an"):
+        return False
+    return words[0] != "how" or words[1] in ("many", "much", "old", "long", "often", "come", "is", "are", "does",
+                                             "do", "did", "was", "tall", "heavy")
+
+
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
     words = _words(text)
@@ -298,8 +307,9 @@ def polarity(text: str) -> Polarity:
         if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
             votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
         polite = any(w in POLITE for w in seg)
-    if not votes and words and words[0] in YES_NO and not any(_base(words, k) for k in range(len(words))):
-        return Polarity(0, ("=question",), content=True)     # "is the winch what they use?": asks, wishes nothing
+    asks = words and (words[0] in YES_NO or _wh_question(words))
+    if not votes and asks and not any(_base(words, k) for k in range(len(words))):
+        return Polarity(0, ("=question",), content=True)     # "is the winch what they use?", "what shampoo ...?"
     votes = _harm_first(votes)
     if not votes and before and len(before) < len(words):
         votes = _comparison(before, words[len(before):])

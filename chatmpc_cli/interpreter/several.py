@@ -82,6 +82,15 @@ def several(text: str, tokens: Sequence, mentions: Sequence["Mention"], types: S
     return out
 
 
+def others_named_apart(mentions: Sequence["Mention"]) -> list["Mention"]:
+    """Drop from "the rest" the types named by words found after it was read (a kind, "the
+    dogs"; a nearby noun): "careful with the dogs; the rest you can go closer to" is not about
+    the dogs again."""
+    named = {m.type for m in mentions if m.kind != "all"}
+    return [m for m in mentions
+            if not (m.kind == "all" and m.type in named and tuple(m.text.lower().split()) in OTHERS)]
+
+
 def _sentence(lows: Sequence[str], i: int) -> tuple[int, int]:
     """The token range of the sentence holding token i."""
     start = max((k + 1 for k in range(i) if lows[k] in _SENTENCE_END), default=0)
