@@ -58,8 +58,8 @@ def resolve_environment(name_or_path: str | Path) -> Path:
             raise ConfigError(f"{text_shown}: is a folder, not an environment file")
     except ConfigError:
         raise
-    except (OSError, ValueError) as exc:        # a name too long, a NUL in it
-        why = reason(exc) if isinstance(exc, OSError) else str(exc)
+    except (OSError, ValueError, RuntimeError) as exc:    # a name too long, a NUL in it, ~nosuchuser
+        why = reason(exc) if isinstance(exc, OSError) else str(exc).rstrip(".")
         raise ConfigError(f"{text_shown}: cannot be used as an environment file ({why})") from None
     return path
 

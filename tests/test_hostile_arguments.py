@@ -46,6 +46,10 @@ NAMED = [
     (["run", "--env", "[/bold]"], 2, "[/bold]: no such environment file"),
     (["run", "--env", "x" * 5000], 2, "cannot be used as an environment file (File name too long)"),
     (["run", "--env", ""], 2, "is a folder"),
+    (["run", "--env", "~nosuchuser0/e.yaml"], 2, "~nosuchuser0/e.yaml: cannot be used as an environment file"),
+    (["interpret", "--model", "~nosuchuser0/m", "x"], 2, "~nosuchuser0/m: cannot be a model folder"),
+    (["interpret", "--model", "m" * 5000, "x"], 2, "cannot be a model folder (File name too long)"),
+    (["study", "--model", "/" + "m" * 5000, "--users", "3"], 2, "cannot be a model folder (File name too long)"),
     (["interpret", "--update", "[/bold]"], 2, "--update '[/bold]': expected paper, additive, adaptive"),
     (["replay", "nowhere.txt"], 2, "nowhere.txt: no such prompt file"),
     (["replay", "p.txt", "--env", "A", "--env", "nowhere"], 2, "nowhere: no such environment file"),
@@ -64,3 +68,24 @@ def test_named_bad_arguments_are_one_line_errors(tmp_path, monkeypatch, args, co
     outcome, result = invoke("arguments: named", *args)
     assert result.exit_code == code and words in result.stderr, explain(outcome, result)
     assert outcome == "error", explain(outcome, result)
+
+
+def test_an_abort_inside_a_command_is_interrupted_not_a_crash_of_the_error_handler():
+    """typer's Abort (raised by a prompt at Ctrl-C) ends in 'interrupted', exit 130, whichever click typer carries."""
+    import typer
+
+    from chatmpc_cli.cli import _OneLineErrors
+
+    app = typer.Typer(cls=_OneLineErrors)
+
+    @app.command()
+    def stop() -> None:
+        raise typer.Abort()
+
+    @app.command()
+    def other() -> None:
+        pass
+
+    with pytest.raises(SystemExit) as info:
+        typer.main.get_command(app).main(["stop"], standalone_mode=True)
+    assert info.value.code == 130

@@ -14,8 +14,10 @@ from typer.core import TyperGroup
 
 try:
     from typer._click import exceptions as _click     # typer carries its own click since 0.25
+    from typer.exceptions import Abort as _Abort      # ... and its Abort lives in typer itself
 except ImportError:  # an older typer on the click package
     from click import exceptions as _click
+    from click.exceptions import Abort as _Abort
 
 from . import chat, interpret, replay, run, study
 from .common import console, err_console
@@ -57,7 +59,7 @@ class _OneLineErrors(TyperGroup):
         except _click.ClickException as exc:
             err_console.print(f"error: {exc.format_message()}", soft_wrap=True, highlight=False, markup=False)
             sys.exit(exc.exit_code)
-        except _click.Abort:
+        except _Abort:
             err_console.print("interrupted")
             sys.exit(130)
         sys.exit(rv if isinstance(rv, int) else 0)

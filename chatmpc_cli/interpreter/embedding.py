@@ -95,6 +95,11 @@ def _set_torch_threads() -> None:
         torch.set_num_threads(wanted)
 
 
+def _shown(text: str) -> str:
+    """A model name as an error names it: at most 80 characters."""
+    return text if len(text) <= 80 else text[:50] + "..." + text[-27:]
+
+
 def resolve_model(model: str | os.PathLike | None = None) -> tuple[Path | None, str]:
     """The model folder (None for a cache name) and the cache key, without loading anything;
     raises ModelError when ``model`` names a folder that is not a model."""
@@ -104,8 +109,13 @@ def resolve_model(model: str | os.PathLike | None = None) -> tuple[Path | None, 
     text = os.fspath(model)
     if not str(text).strip():
         raise ModelError("the model name is empty")
-    candidate = Path(text).expanduser()
-    looks_like_path = candidate.exists() or text.startswith((".", "/", "~")) or os.sep in text and text.count("/") != 1
+    try:
+        candidate = Path(text).expanduser()
+        exists = candidate.exists()
+    except (OSError, RuntimeError) as exc:       # a name too long, ~nosuchuser
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc).rstrip(".")
+        raise ModelError(f"{_shown(text)}: cannot be a model folder ({why})") from None
+    looks_like_path = exists or text.startswith((".", "/", "~")) or os.sep in text and text.count("/") != 1
     path = candidate.resolve() if looks_like_path else None
     if path is not None:
         if not path.exists():
