@@ -158,8 +158,14 @@ def _aliases(v: "_Validator", where: str, raw: Any) -> tuple[str, ...]:
 
 
 def _check_aliases(v: "_Validator", obstacles: list[Obstacle]) -> None:
-    """An alias names one type only: never another type, nor another type's alias."""
-    owner: dict[str, str] = {o.type.casefold(): o.type for o in obstacles}
+    """A name names one type only, whatever its case (as --gamma and /set match it): no two
+    types differ in case alone, and an alias is never another type, nor another type's alias."""
+    owner: dict[str, str] = {}
+    for j, o in enumerate(obstacles):
+        other = owner.setdefault(o.type.casefold(), o.type)
+        if other != o.type:
+            v.fail(f"obstacles[{j}].type", f"{o.type!r} differs from type {other!r} only in case; "
+                                           "type names are matched whatever their case, so give them one spelling")
     for j, o in enumerate(obstacles):
         for i, alias in enumerate(o.aliases):
             key = alias.casefold()
@@ -196,7 +202,7 @@ def _controller(v: "_Validator", raw: Any) -> ControllerConfig:
 def _setting(v: "_Validator", key: str, value: Any):
     where = f"controller.{key}"
     if key == "horizon":
-        if v.integer(where, value, 1, MAX_HORIZON) < MIN_HORIZON:
+        if v.integer(where, value, -MAX_HORIZON, MAX_HORIZON) < MIN_HORIZON:     # 0 or -3: the reason below
             v.fail(where, f"must be at least {MIN_HORIZON}: with a horizon of one step the terminal "
                           "weight on velocity keeps the robot from accelerating and it never reaches the goal")
         return int(value)

@@ -101,6 +101,9 @@ NAMED = {
                                               "  - {type: toy"),
     "horizon 100000": GOOD_ENV + "controller: {horizon: 100000}\n",
     "horizon 1": GOOD_ENV + "controller: {horizon: 1}\n",
+    "horizon 0": GOOD_ENV + "controller: {horizon: 0}\n",
+    "types differing in case alone": GOOD_ENV.replace("type: toy", "type: VASE"),
+    "types differing in case, one spaced": GOOD_ENV.replace("type: toy", "type: ' Vase '"),
     "dt 1e300": GOOD_ENV + "controller: {dt: 1e300}\n",
     "goal_tolerance 1e300": GOOD_ENV + "controller: {goal_tolerance: 1.0e+300}\n",
     "max_steps 10**9": GOOD_ENV + "controller: {max_steps: 1000000000}\n",
@@ -132,6 +135,8 @@ def test_the_limits_are_named_in_the_errors(tmp_path):
     expected = {
         "horizon 100000": "field 'controller.horizon': must be at most 100; got 100000",
         "horizon 1": "must be at least 2: with a horizon of one step",
+        "horizon 0": "field 'controller.horizon': must be at least 2: with a horizon of one step",
+        "types differing in case alone": "field 'obstacles[1].type': 'VASE' differs from type 'vase' only in case",
         "dt 1e300": "field 'controller.dt': must be at most 10; got 1e+300",
         "start velocity 1e308": "field 'start[2]': must be between -100 and 100; got 1e+308",
         "margin of 400 digits": "field 'obstacles[0].margin': must be at most 1000; got a whole number of 400 digits",
