@@ -123,6 +123,21 @@ def test_json_to_dev_full_says_the_disk_is_full_and_keeps_the_picture(place):
     assert (place / "o" / "run-T-vase0.4-toy0.4.png").exists() and stat.S_ISCHR(os.stat("/dev/full").st_mode)
 
 
+def test_replay_and_study_json_to_dev_full_name_the_record_exit_1_and_keep_the_work(place):
+    """After the work, a record that cannot be written is said as run says it, exit status 1."""
+    (place / "p.txt").write_text("/set vase=0.3\n")
+    outcome, result = invoke("paths: replay --json /dev/full", "replay", "p.txt", "--env", "env.yaml", "--out", "r",
+                             "--json", "/dev/full")
+    assert outcome == "error" and result.exit_code == 1, explain(outcome, result)
+    assert "--json /dev/full not written (No space left on device); the trials are kept in" in result.stderr
+    assert (place / "r" / "replay-progress.jsonl").exists()
+    outcome, result = invoke("paths: study --json /dev/full", "study", "--env", "env.yaml", "--users", "2",
+                             "--budget", "1", "--oracle", "--update", "paper", "--out", "s", "--json", "/dev/full")
+    assert outcome == "error" and result.exit_code == 1, explain(outcome, result)
+    assert "--json /dev/full not written (No space left on device); the users are kept in" in result.stderr
+    assert len((place / "s" / "users.jsonl").read_text().splitlines()) == 2
+
+
 def test_json_into_a_fifo_is_written_through_to_its_reader(place):
     got = {}
     reader = threading.Thread(target=lambda: got.setdefault("text", open(place / "fifo").read()))

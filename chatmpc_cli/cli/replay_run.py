@@ -106,6 +106,7 @@ class ReplayRun:
         from ..replay import markdown_report
         from ..terminal import shown
 
+        target = ("pictures in", self.out)                # what a failing write names
         try:
             pictures, report_runs = {}, []
             for k, (session, steps) in enumerate(zip(self.sessions, self.steps)):
@@ -119,14 +120,16 @@ class ReplayRun:
                         report_runs.append((env, trials, pictures[k][key], texts))
             start = (f"θ started at profile `{self.profile}`." if self.profile is not None
                      else "θ started at each environment's gamma0.")
+            target = ("report", self.out / "report.md")
             report = write_atomic(self.out / "report.md",
                                   markdown_report(report_runs, self.out, str(self.prompts), start))
             if self.json_path is not None:
+                target = ("--json", self.json_path)
                 write_json(self.json_path, {"prompts": str(self.prompts), "complete": True,
                                             "environments": self.records(pictures)})
         except OSError as exc:
             self.progress.close()
-            fail(f"cannot write the results ({exc}); the trials are kept in {self.progress.path}", code=1)
+            fail(f"{write_failed(*target, exc)}; the trials are kept in {self.progress.path}", code=1)
         self.progress.remove()
         self.finished = True
         for run in pictures.values():

@@ -10,7 +10,7 @@ import typer
 
 from ..terminal import shown
 from .common import ENV_METAVAR, DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, err_console, fail, load_env, report_console, \
-    to_stdout
+    to_stdout, write_failed
 
 
 def study(
@@ -184,13 +184,16 @@ def _finish(settings, environments, store, out: Path, json_path) -> None:
     records = [r for _, r in sorted(store.finished().items()) if r["index"] < settings.users]
     summary = summarize(records, settings.updaters, [e.name for e in environments])
     record = study_record(settings, summary, records)
+    target = ("summary", out / "summary.json")                # what a failing write names
     try:
         write_atomic(out / "summary.json", _dumps({k: v for k, v in record.items() if k != "users"}))
+        target = ("report in", out)
         pictures = write_report(settings, environments, summary, records, out)
         if json_path is not None:
+            target = ("--json", Path(json_path))
             write_json(Path(json_path), record)
     except OSError as exc:
-        fail(f"cannot write the results ({exc.strerror or exc}: {getattr(exc, 'filename', '') or out})")
+        fail(f"{write_failed(*target, exc)}; the users are kept in {out}", code=1)
     say = report_console(json_path)
     print_summary(say, summary, settings)
     for kind, path in pictures.items():
