@@ -36,6 +36,10 @@ Commands:
 Ctrl-C clears the line being typed."""
 
 
+# the commands that take nothing after them: "/reset vase" or "/undo 3" would do something else than asked
+BARE = ("quit", "exit", "q", "help", "h", "?", "gamma", "theta", "history", "undo", "reset", "save")
+
+
 class SlashCommands:
     """The slash commands of a chat, mixed into Chat; ``command`` runs one."""
 
@@ -44,6 +48,9 @@ class SlashCommands:
         name, _, arg = line[1:].strip().partition(" ")
         name, arg = name.lower(), arg.strip()
         s = self.session
+        if name in BARE and arg:
+            self.problem(f"/{name} takes nothing after it; nothing was done")
+            return True
         if name in ("quit", "exit", "q"):
             return False
         if name in ("help", "h", "?"):

@@ -267,3 +267,26 @@ def test_chat_with_an_output_folder_that_is_a_file(tmp_path):
     result = chatmpc("chat", "--env", "A", "--out", blocker, cwd=tmp_path, input="/quit\n")
     assert result.returncode == 2 and "exists and is a regular file, not a folder" in result.stderr
     assert blocker.read_text() == "a file"
+
+
+def test_a_command_that_takes_nothing_refuses_an_argument_and_does_nothing():
+    """'/reset vase' would reset every type and '/undo 3' undo one change: both are refused, as in replay."""
+    from rich.console import Console
+
+    from chatmpc_cli.chat import Chat
+    from chatmpc_cli.environment_file import load_environment
+    from chatmpc_cli.session import Session
+
+    console = Console(record=True, width=200)
+    session = Session(load_environment("A"), draw=False)
+    talk = Chat(session, console)
+    talk.trial()
+    talk.command("/set vase=0.3")
+    for line in ("/reset vase", "/undo 3", "/history 5", "/save now"):
+        assert talk.command(line) is True
+    assert talk.command("/quit now") is True                 # not left
+    text = console.export_text()
+    for name in ("reset", "undo", "history", "save", "quit"):
+        assert f"/{name} takes nothing after it; nothing was done" in text
+    assert session.gamma == {"vase": 0.3, "toy": 0.4} and len(session.current_trials) == 2
+    assert talk.command("/quit") is False
