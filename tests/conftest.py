@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -36,10 +37,18 @@ def controllers():
     return get
 
 
+def this_checkout() -> dict:
+    """The environment of a new process that runs this checkout's chatmpc_cli, not an installed one."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(ROOT), env.get("PYTHONPATH")) if p)
+    return env
+
+
 def chatmpc(*args, cwd=None, input=None, timeout=300):
     """Run the chatmpc command line as a new process; returns the CompletedProcess."""
     return subprocess.run(
         [sys.executable, "-m", "chatmpc_cli", *map(str, args)],
+        env=this_checkout(),
         cwd=cwd,
         input=input,
         capture_output=True,

@@ -74,8 +74,10 @@ def invoke(category: str, *args, input=None):
 def spawn(category: str, *args, input=None, timeout=60, cwd=None):
     """The command as a new process; a case that does not end within ``timeout`` is a hang."""
     try:
+        from conftest import this_checkout
+
         result = subprocess.run([sys.executable, "-m", "chatmpc_cli", *map(str, args)], input=input,
-                                capture_output=True, text=True, timeout=timeout, cwd=cwd)
+                                capture_output=True, text=True, timeout=timeout, cwd=cwd, env=this_checkout())
     except subprocess.TimeoutExpired as exc:
         record(category, "hang")
         return "hang", exc
