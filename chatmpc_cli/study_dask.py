@@ -48,12 +48,12 @@ class StudyStore:
         """Start or continue the study; the users already finished, by index."""
         if self.folder.exists() and not self.folder.is_dir():
             raise StudyError(f"--out {self.folder}: exists and is not a folder")
-        exists = self.users_path.exists() or self.settings_path.exists()
-        if exists and not resume:
+        kept = self.users_path.exists() and self.users_path.stat().st_size > 0      # finished users
+        if kept and not resume:
             raise StudyError(f"{self.folder} already holds a study: --resume continues it, or choose another --out")
-        if not exists:
-            if resume:
-                raise StudyError(f"{self.folder} holds no study to resume (no {self.settings_path.name})")
+        if resume and not self.settings_path.exists():
+            raise StudyError(f"{self.folder} holds no study to resume (no {self.settings_path.name})")
+        if not resume:      # no user finished (the scheduler was unreachable, say): nothing to lose, start afresh
             self.folder.mkdir(parents=True, exist_ok=True)
             write_atomic(self.settings_path, json.dumps(settings, indent=1) + "\n")
             return {}

@@ -253,6 +253,29 @@ def test_bad_options_get_one_line_and_exit_2_before_any_work(tmp_path, args, mes
     assert not (tmp_path / "s").exists()
 
 
+def test_a_json_path_that_cannot_be_written_is_refused_before_any_user(tmp_path):
+    (tmp_path / "f").write_text("")
+    result = chatmpc("study", "--env", "A", "--users", "2", "--budget", "1", "--oracle", "--out", tmp_path / "s",
+                     "--json", tmp_path / "f" / "x.json", cwd=tmp_path)
+    assert result.returncode == 2 and "--json" in result.stderr and "which is a regular file" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and not (tmp_path / "s").exists()
+
+
+def test_a_study_that_finished_no_user_starts_afresh_without_resume(tmp_path):
+    """Its scheduler unreachable, a study leaves only its settings: the same command again, with the
+    address put right, is not told the folder 'already holds a study'; one with users still is."""
+    from chatmpc_cli.study_dask import StudyError, StudyStore
+
+    settings = StudySettings(("A",), 0, 2, ("paper",), 1, 0, True, None, None).to_dict()
+    store = StudyStore(tmp_path / "s")
+    assert store.open(settings, resume=False) == {}
+    assert store.open({**settings, "users": 3}, resume=False) == {}       # nothing finished: nothing lost
+    assert json.loads(store.settings_path.read_text())["users"] == 3
+    store.users_path.write_text(json.dumps({"index": 0}) + "\n")
+    with pytest.raises(StudyError, match="already holds a study"):
+        store.open(settings, resume=False)
+
+
 def test_a_finished_study_is_not_overwritten_without_resume(tmp_path):
     args = ("study", "--env", "A", "--users", "2", "--budget", "2", "--oracle", "--out", tmp_path / "s")
     first = chatmpc(*args, "--json", tmp_path / "a.json", cwd=tmp_path)

@@ -10,7 +10,7 @@ import typer
 
 from ..terminal import shown
 from .common import ENV_METAVAR, DEFAULT_OUT, MODEL_HELP, UPDATE_CONSTANT_HELP, err_console, fail, load_env, report_console, \
-    to_stdout, write_failed
+    to_stdout, write_failed, check_out_file, check_out_folder
 
 
 def study(
@@ -47,7 +47,7 @@ def study(
         fail("--env: two environments have the same name")
     settings = StudySettings(tuple(e.name for e in named), random, users, updaters, budget, seed, oracle,
                              update_constant, model)
-    _run(settings, named, Path(out), json_path, workers, scheduler, resume)
+    _run(settings, named, check_out_folder("--out", Path(out)), json_path, workers, scheduler, resume)
 
 
 def _check(users, random, budget, workers, scheduler, update, update_constant, json_path, env) -> tuple:
@@ -65,8 +65,7 @@ def _check(users, random, budget, workers, scheduler, update, update_constant, j
         fail("--workers and --scheduler: give one or the other")
     if scheduler is not None and not scheduler.startswith(("tcp://", "tls://")):
         fail(f"--scheduler {scheduler!r}: expected an address such as tcp://127.0.0.1:8786")
-    if json_path is not None and Path(json_path).is_dir():
-        fail(f"--json {json_path}: is a folder")
+    check_out_file("--json", json_path)
     names = [check_updater(u, update_constant).name for u in (update or ["paper", "adaptive"])]
     if len(set(names)) != len(names):
         fail(f"--update: {', '.join(names)} names an updater twice")
