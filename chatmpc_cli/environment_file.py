@@ -18,13 +18,13 @@ import yaml
 from .environment import ControllerConfig, Environment, Obstacle
 from .fields import (
     DT_RANGE, MAX_ALIASES, MAX_BARRIER_ROWS, MAX_COORDINATE, MAX_FILE_BYTES, MAX_HORIZON, MAX_OBSTACLES,
-    MAX_SPEED, MAX_STEPS, MAX_U, MAX_UPDATE_CONSTANT, MIN_HORIZON, MIN_INPUT_WEIGHT, WEIGHT_RANGE,
+    MAX_SPEED, MAX_STEPS, MAX_U, MIN_HORIZON, MIN_INPUT_WEIGHT, WEIGHT_RANGE,
     ConfigError, _key, _kind, _Loader, _Validator,
 )
 from .files import NotRegularFile, reason
 from .inputs import read_input
 from .resources import data_path
-from .theta import gamma_problem
+from .theta import gamma_problem, update_constant_problem
 
 DEFAULT_GAMMA = 0.4
 DEFAULT_UPDATE_CONSTANT = 2.0
@@ -245,9 +245,10 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         return g
 
     def d_check(where, value):
-        d = v.number(where, value, positive=True, limit=MAX_UPDATE_CONSTANT)
-        if d <= 1:
-            v.fail(where, f"the update constant d must be above 1 (gamma is multiplied or divided by it); got {d:g}")
+        d = value if isinstance(value, float) else v.number(where, value)    # nan and inf: the rule's words
+        problem = update_constant_problem(d)
+        if problem:
+            v.fail(where, f"the update constant d {problem}")
         return d
 
     return per_type("gamma0", DEFAULT_GAMMA, gamma_check), per_type(

@@ -33,7 +33,6 @@ DT_RANGE = (1e-3, 10.0)              # [s]
 MAX_U = 1000.0                       # u_max [m/s^2]
 WEIGHT_RANGE = (0.0, 1e6)            # Q, P; R in [MIN_INPUT_WEIGHT, 1e6]
 MIN_INPUT_WEIGHT = 1e-6
-MAX_UPDATE_CONSTANT = 100.0
 
 class _Loader(yaml.SafeLoader):
     """YAML as PyYAML's safe loader reads it, and also: a key given twice in one

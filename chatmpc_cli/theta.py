@@ -15,6 +15,7 @@ from typing import Sequence
 GAMMA_MIN = 0.01
 GAMMA_MAX = 1.0
 BOUNDS_TEXT = f"[{GAMMA_MIN:g}, {GAMMA_MAX:g}]"
+MAX_UPDATE_CONSTANT = 100.0     # d: a ratio above 1 (paper, adaptive) or a step in gamma (additive)
 
 
 def gamma_problem(value: object) -> str | None:
@@ -26,6 +27,19 @@ def gamma_problem(value: object) -> str | None:
     if not (GAMMA_MIN <= value <= GAMMA_MAX):
         why = " (above 1 the barrier no longer keeps h >= 0)" if value > GAMMA_MAX else ""
         return f"must lie in {BOUNDS_TEXT}{why}; got {_exact(float(value))}"
+    return None
+
+
+def update_constant_problem(d: object, mode: str = "multiplicative") -> str | None:
+    """Why ``d`` is not an update constant for ``mode`` (one line), or None when it is: the rule
+    of environment files' ``update_constant`` and of every command's ``--update-constant``."""
+    if isinstance(d, bool) or not isinstance(d, (int, float)):
+        return f"must be a number; got {d!r}"
+    ratio = mode == "multiplicative"
+    need = "above 1 (gamma is multiplied or divided by it)" if ratio else "positive (a step in gamma)"
+    if not math.isfinite(d) or not (d > (1 if ratio else 0)) or d > MAX_UPDATE_CONSTANT:
+        shown = _exact(float(d)) if math.isfinite(d) else str(float(d))
+        return f"must be {need} and at most {MAX_UPDATE_CONSTANT:g}; got {shown}"
     return None
 
 

@@ -22,7 +22,7 @@ MODEL_HELP = "Sentence model: a SentenceTransformer folder, or a name already in
 UPDATE_HELP = ("Parameter updater f_up: paper (θ ← d^s θ), additive (θ + d s) or adaptive (the paper's step "
                "until a type is bracketed, then bisection in log γ). Default: adaptive.")
 UPDATE_CONSTANT_HELP = ("The update constant d for every type, instead of the environment's update_constant "
-                        "(above 1 for paper and adaptive; a step in γ for additive, default 0.1).")
+                        "(above 1 for paper and adaptive; a step in γ for additive, default 0.1; at most 100).")
 
 
 class UsageError(Exception):
@@ -109,17 +109,16 @@ def parse_gamma_options(values: List[str] | None, types: Sequence[str]) -> dict[
 
 def check_updater(name: str | None, constant: float | None, option: str = "--update"):
     """The updater named by an option, its constant checked; one-line error, exit 2, otherwise."""
-    from ..interpreter.updater import DEFAULT_UPDATER, UPDATER_NAMES, check_constant, get_updater
+    from ..interpreter.updater import DEFAULT_UPDATER, UPDATER_NAMES, get_updater
+    from ..theta import update_constant_problem
 
     try:
         updater = get_updater(name or DEFAULT_UPDATER)
     except ValueError:
         fail(f"{option} {name!r}: expected {', '.join(UPDATER_NAMES)}")
-    if constant is not None:
-        try:
-            check_constant("every type", float(constant), updater.mode)
-        except ValueError as exc:
-            fail(f"--update-constant {constant:g}: {exc} (updater {updater.name})")
+    problem = None if constant is None else update_constant_problem(float(constant), updater.mode)
+    if problem:
+        fail(f"--update-constant {constant:g}: the update constant d {problem} (updater {updater.name})")
     return updater
 
 

@@ -43,7 +43,7 @@ import math
 from dataclasses import asdict, dataclass, replace
 from typing import Any, Mapping, NamedTuple
 
-from ..theta import GAMMA_MAX, GAMMA_MIN
+from ..theta import GAMMA_MAX, GAMMA_MIN, update_constant_problem
 
 MODES = ("multiplicative", "additive")
 ADDITIVE_STEP = 0.1
@@ -98,10 +98,11 @@ def update_theta(
 
 
 def check_constant(name: str, d: float, mode: str = "multiplicative") -> None:
-    """Raise ValueError unless d suits the rule: above 1 (a ratio) or positive (a step)."""
-    if not (math.isfinite(d) and d > (1 if mode == "multiplicative" else 0)):
-        need = "above 1 for the multiplicative rule" if mode == "multiplicative" else "positive"
-        raise ValueError(f"update constant for {name!r} must be {need}; got {d:g}")
+    """Raise ValueError unless d suits the rule: above 1 (a ratio) or positive (a step), at
+    most MAX_UPDATE_CONSTANT (``theta.update_constant_problem``)."""
+    problem = update_constant_problem(d, mode)
+    if problem:
+        raise ValueError(f"update constant for {name!r} {problem}")
 
 
 @dataclass(frozen=True)

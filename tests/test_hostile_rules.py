@@ -1,0 +1,51 @@
+"""Hostile battery: one rule per input, the same for environment files, profiles,
+options and slash commands (the update constant, the updater's name, type names
+whatever their case, the profile's check, several assignments in one /set)."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatmpc_cli.environment import ConfigError
+from chatmpc_cli.environment_file import load_environment
+from hostile import GOOD_ENV, explain, invoke
+
+BAD_CONSTANTS = ["1e23", "100.5", "0", "-2", "nan", "inf"]
+COMMANDS = {
+    "chat": ["chat", "--env", "A", "--no-preview"],
+    "replay": ["replay", "p.txt", "--env", "A"],
+    "interpret": ["interpret", "--env", "A", "Separate from the vase."],
+    "study": ["study", "--env", "A", "--users", "2", "--random", "0"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+@pytest.mark.parametrize("constant", BAD_CONSTANTS)
+def test_update_constant_option_keeps_the_file_fields_limit_on_every_command(tmp_path, monkeypatch, command,
+                                                                             constant):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.txt").write_text("Separate from the vase.\n")
+    outcome, result = invoke("rules: --update-constant", *COMMANDS[command], "--update-constant", constant)
+    assert outcome == "error" and result.exit_code == 2, explain(outcome, result)
+    assert "--update-constant" in result.stderr and "at most 100" in result.stderr, explain(outcome, result)
+    assert not (tmp_path / "chatmpc-out").exists()
+
+
+@pytest.mark.parametrize("constant", ["1e23", "100.5", "0", "-2", ".nan", ".inf", "1"])
+def test_update_constant_field_says_the_same_limit(tmp_path, constant):
+    path = tmp_path / "e.yaml"
+    path.write_text(GOOD_ENV + f"personalization: {{update_constant: {constant}}}\n")
+    with pytest.raises(ConfigError) as caught:
+        load_environment(path)
+    message = str(caught.value)
+    assert "personalization.update_constant" in message and "above 1" in message and "at most 100" in message
+
+
+def test_the_limit_itself_is_allowed_in_the_file_and_the_option(tmp_path, monkeypatch):
+    path = tmp_path / "e.yaml"
+    path.write_text(GOOD_ENV + "personalization: {update_constant: 100}\n")
+    assert load_environment(path).update_constant == {"vase": 100.0, "toy": 100.0}
+    monkeypatch.chdir(tmp_path)
+    outcome, result = invoke("rules: --update-constant", "interpret", "--env", str(path), "--update", "paper",
+                             "--update-constant", "100", "--json", "Separate from the vase.")
+    assert outcome == "accepted", explain(outcome, result)
