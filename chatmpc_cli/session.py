@@ -70,7 +70,7 @@ class Session(ThetaChanges):
         self.out = Path(out) if out is not None else None
         self.profile_path = Path(profile) if profile is not None else None
         self.parts = parts if parts is not None else Parts(model, interpreter)
-        self.updater = get_updater(updater or DEFAULT_UPDATER)
+        self.updater = get_updater(DEFAULT_UPDATER if updater is None else updater)
         self.update_constant = update_constant     # one d for every type, instead of the environment's
         self.update_state: dict = {}               # the updater's per-type state (adaptive steps)
         self.runner = runner

@@ -49,3 +49,21 @@ def test_the_limit_itself_is_allowed_in_the_file_and_the_option(tmp_path, monkey
     outcome, result = invoke("rules: --update-constant", "interpret", "--env", str(path), "--update", "paper",
                              "--update-constant", "100", "--json", "Separate from the vase.")
     assert outcome == "accepted", explain(outcome, result)
+
+
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+@pytest.mark.parametrize("name", ["", " "])
+def test_an_empty_updater_name_is_refused_naming_the_updaters(tmp_path, monkeypatch, command, name):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.txt").write_text("Separate from the vase.\n")
+    outcome, result = invoke("rules: --update", *COMMANDS[command], "--update", name)
+    assert outcome == "error" and result.exit_code == 2, explain(outcome, result)
+    assert f"--update {name!r}: expected paper, additive, adaptive" in result.stderr, explain(outcome, result)
+    assert not (tmp_path / "chatmpc-out").exists()
+
+
+def test_a_session_refuses_an_empty_updater_name():
+    from chatmpc_cli.session import Session
+
+    with pytest.raises(ValueError, match="unknown updater ''"):
+        Session(load_environment("A"), updater="", draw=False)

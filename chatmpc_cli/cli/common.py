@@ -113,7 +113,7 @@ def check_updater(name: str | None, constant: float | None, option: str = "--upd
     from ..theta import update_constant_problem
 
     try:
-        updater = get_updater(name or DEFAULT_UPDATER)
+        updater = get_updater(DEFAULT_UPDATER if name is None else name)     # '' names no updater
     except ValueError:
         fail(f"{option} {name!r}: expected {', '.join(UPDATER_NAMES)}")
     problem = None if constant is None else update_constant_problem(float(constant), updater.mode)
