@@ -99,8 +99,9 @@ class ThetaChanges:
         else:
             raise SessionError("nothing to undo")
         before, state_before = dict(self.theta), self.update_state
-        for t, g in entry.gamma_before.items():
-            if t in self.theta:
+        for name, g in entry.gamma_before.items():
+            t = match_type(name, tuple(self.theta))      # an entry written as VASE undoes vase
+            if t is not None:
                 self.theta[t] = min(max(g, GAMMA_MIN), GAMMA_MAX)
         self.update_state = state_from_dict(entry.updater_state, f"history[{k}].updater_state")
         self.history[k] = entry.marked_undone()

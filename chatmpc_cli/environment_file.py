@@ -24,7 +24,7 @@ from .fields import (
 from .files import NotRegularFile, reason
 from .inputs import read_input
 from .resources import data_path
-from .theta import gamma_problem, update_constant_problem
+from .theta import by_type, gamma_problem, update_constant_problem
 
 DEFAULT_GAMMA = 0.4
 DEFAULT_UPDATE_CONSTANT = 2.0
@@ -227,7 +227,10 @@ def _personalization(v: "_Validator", raw: Any, types: tuple[str, ...]):
         where = f"personalization.{key}"
         value = raw.get(key, default)
         if isinstance(value, dict):
-            unknown = [k for k in value if k not in types]
+            try:
+                value, unknown = by_type(value, types)      # VASE is vase, as --gamma and /set read it
+            except ValueError as exc:
+                v.fail(where, str(exc))
             if unknown:
                 v.fail(f"{where}.{_key(unknown[0])}", f"no obstacle of this type; types are {', '.join(types)}")
             out = {}

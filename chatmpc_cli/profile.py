@@ -18,7 +18,7 @@ from typing import Callable, TypeVar
 from .files import NotRegularFile, json_text, reason, write_atomic
 from .history import HistoryEntry, HistoryError, now
 from .inputs import read_input
-from .theta import GAMMA_MAX, GAMMA_MIN
+from .theta import GAMMA_MAX, GAMMA_MIN, by_type
 
 T = TypeVar("T")
 
@@ -172,7 +172,7 @@ def resume_profile(profile: Profile, path: Path, env) -> Resumed:
     updater's state checked; ProfileError when the profile shares no type with env."""
     from .interpreter.updater import state_from_dict
 
-    theta = profile.theta
+    theta, gamma0, state = (_by_type(profile, path, name, env.types) for name in ("theta", "gamma0", "updater_state"))
     if not any(t in theta for t in env.types):
         raise ProfileError(
             f"profile {path} is for obstacle types {', '.join(theta)}; environment "
@@ -180,7 +180,7 @@ def resume_profile(profile: Profile, path: Path, env) -> Resumed:
             "refuse",
         )
     try:
-        state_from_dict(profile.updater_state, "updater_state")
+        state_from_dict(state, "updater_state")
         for k, h in enumerate(profile.history):
             state_from_dict(h.updater_state, f"history[{k}].updater_state")
     except ValueError as exc:
@@ -195,7 +195,18 @@ def resume_profile(profile: Profile, path: Path, env) -> Resumed:
     others = [t for t in theta if t not in env.types]
     if others:
         notes.append(f"kept for other environments: {', '.join(others)} (not in environment {env.name})")
-    return Resumed(held, {**held, **profile.gamma0}, dict(profile.updater_state), tuple(notes))
+    return Resumed(held, {**held, **gamma0}, state, tuple(notes))
+
+
+def _by_type(profile: Profile, path: Path, name: str, types) -> dict:
+    """The profile's field ``name`` with its keys spelled as the environment's types, whatever
+    their case (``theta.by_type``); the keys of other environments' types kept as they are."""
+    mapping = getattr(profile, name)
+    try:
+        named, others = by_type(mapping, types)
+    except ValueError as exc:
+        raise ProfileError(f"profile {path}: field '{name}': {exc}", "backup") from None
+    return {**named, **{k: mapping[k] for k in others}}
 
 
 class ProfileLock:

@@ -10,7 +10,9 @@ that the goal is out of reach within any sensible number of steps.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import Mapping, Sequence, TypeVar
+
+T = TypeVar("T")
 
 GAMMA_MIN = 0.01
 GAMMA_MAX = 1.0
@@ -76,3 +78,21 @@ def match_type(name: str, types: Sequence[str]) -> str | None:
         if t.casefold() == wanted:
             return t
     return None
+
+
+def by_type(mapping: Mapping[str, T], types: Sequence[str]) -> tuple[dict[str, T], list[str]]:
+    """``mapping``'s entries keyed by the types they name, whatever their case and spacing
+    (``match_type``: ``VASE`` is ``vase``), as ``--gamma`` and ``/set`` read them; the keys
+    naming no type come apart, in order.  ValueError when two keys name one type."""
+    named: dict[str, T] = {}
+    spelled: dict[str, str] = {}
+    others: list[str] = []
+    for key, value in mapping.items():
+        t = match_type(key, types)
+        if t is None:
+            others.append(key)
+        elif t in named:
+            raise ValueError(f"{key!r} and {spelled[t]!r} both name type {t!r}; give each type once")
+        else:
+            named[t], spelled[t] = value, key
+    return named, others

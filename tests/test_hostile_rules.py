@@ -67,3 +67,32 @@ def test_a_session_refuses_an_empty_updater_name():
 
     with pytest.raises(ValueError, match="unknown updater ''"):
         Session(load_environment("A"), updater="", draw=False)
+
+
+PROFILE = {"format": 1, "created": "2026-01-01T00:00:00+00:00", "environment": "A",
+           "theta": {"VASE": 0.2, " Toy ": 0.8}, "gamma0": {"Vase": 0.4, "toy": 0.4},
+           "updater_state": {"VASE": {"last": -1, "high": 0.4}}}
+
+
+def test_file_keys_name_types_whatever_their_case(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text(GOOD_ENV + "personalization: {gamma0: {VASE: 0.2, Toy: 0.8}, update_constant: {TOY: 3}}\n")
+    env = load_environment(path)
+    assert env.gamma0 == {"vase": 0.2, "toy": 0.8} and env.update_constant == {"vase": 2.0, "toy": 3.0}
+    path.write_text(GOOD_ENV + "personalization: {gamma0: {vase: 0.2, VASE: 0.3}}\n")
+    with pytest.raises(ConfigError, match=r"field 'personalization.gamma0': 'VASE' and 'vase' both name type 'vase'"):
+        load_environment(path)
+
+
+def test_profile_keys_name_types_whatever_their_case(tmp_path):
+    import json
+
+    from chatmpc_cli.session import open_session
+
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps(PROFILE))
+    session, remarks = open_session(load_environment("A"), path, out=tmp_path)
+    assert session.theta == {"vase": 0.2, "toy": 0.8} and session.gamma0 == {"vase": 0.4, "toy": 0.4}
+    assert set(session.update_state) == {"vase"} and not any("moved it" in r for r in remarks)
+    session.save()
+    assert json.loads(path.read_text())["theta"] == {"vase": 0.2, "toy": 0.8}
