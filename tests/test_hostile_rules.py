@@ -96,3 +96,24 @@ def test_profile_keys_name_types_whatever_their_case(tmp_path):
     assert set(session.update_state) == {"vase"} and not any("moved it" in r for r in remarks)
     session.save()
     assert json.loads(path.read_text())["theta"] == {"vase": 0.2, "toy": 0.8}
+
+
+@pytest.mark.parametrize("state", [{"vase": {"last": 5}}, {"vase": {"exponent": -1}}, {"vase": []}])
+def test_chat_and_replay_find_the_same_profile_corrupt(tmp_path, monkeypatch, state):
+    """One check: what chat moves aside as corrupt (a note, the file kept beside), replay
+    refuses with the same reason and leaves where it is."""
+    import json
+
+    from chatmpc_cli.session import open_session
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.txt").write_text("/set vase=0.3\n")
+    content = json.dumps({**PROFILE, "updater_state": state})
+    (tmp_path / "r.json").write_text(content)
+    outcome, result = invoke("rules: profile", "replay", "p.txt", "--env", "A", "--profile", "r.json")
+    assert outcome == "error" and "field 'updater_state.vase" in result.stderr, explain(outcome, result)
+    assert (tmp_path / "r.json").read_text() == content and not (tmp_path / "chatmpc-out").exists()
+    (tmp_path / "c.json").write_text(content)
+    session, remarks = open_session(load_environment("A"), tmp_path / "c.json", out=tmp_path)
+    assert "field 'updater_state.vase" in remarks[0] and "moved it to" in remarks[0]
+    assert [p.read_text() for p in tmp_path.glob("c.json.bak-*")] == [content]

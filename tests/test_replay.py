@@ -105,8 +105,11 @@ def test_every_environment_is_checked_before_anything_runs(tmp_path):
         (b"{broken", "not valid JSON"),
         (b'{"format": 7, "theta": {"vase": 0.2}}', "format version 7"),
         (b'{"format": 1, "theta": {"cat": 0.2}}', "for obstacle types cat"),
+        (b'{"format": 1, "theta": {"vase": 0.2}, "updater_state": {"vase": {"last": 5}}}',
+         "field 'updater_state.vase.last' must be -1, 0 or +1; got 5; replay only reads it"),
+        (b'{"format": 1, "theta": {"vase": 0.2, "VASE": 0.3}}', "'VASE' and 'vase' both name type 'vase'"),
     ],
-    ids=["corrupt", "other-version", "other-types"],
+    ids=["corrupt", "other-version", "other-types", "bad-updater-state", "one-type-twice"],
 )
 def test_a_bad_profile_exits_2_and_is_left_alone(tmp_path, content, message):
     prompts = write(tmp_path, "p.txt", b"Separate from the vase.\n")

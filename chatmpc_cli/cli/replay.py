@@ -48,7 +48,7 @@ def replay(
     lines = _read_lines(prompts)
     environments = _environments(env or ["A"])
     visited = _check_lines(prompts, lines, environments)
-    theta0 = _start_theta(profile, environments)
+    theta0, start = _start_theta(profile, environments)
     out = check_out_folder("--out", out)
     for path in [out / "report.md", out / PROGRESS_NAME] + _picture_files(out, visited, picture_tag(prompts)):
         check_out_file("--out", path, streams=False)
@@ -66,7 +66,7 @@ def replay(
                     (updater.name, update_constant))
     try:
         for i, e in enumerate(environments):
-            run.environment(i, e, interpreter, theta0, load_environment)
+            run.environment(i, e, interpreter, start[i], load_environment)
         run.finish()                # a Ctrl-C while the pictures are drawn keeps the trials too
     except KeyboardInterrupt:
         run.interrupted()
@@ -118,19 +118,19 @@ def _check_lines(prompts: Path, lines, environments):
 
 
 def _start_theta(profile: Optional[Path], environments):
-    from ..profile import ProfileError, read_profile
+    """The profile's θ, as read, and θ per environment as a chat would resume it: the same
+    checks (``read_profile``, ``resume_profile``), a profile the chat would move aside as
+    corrupt refused here, untouched (replay only reads it)."""
+    from ..profile import ProfileError, read_profile, resume_profile
 
     if profile is None:
-        return None
+        return None, [None] * len(environments)
     try:
-        theta0 = read_profile(profile).theta
+        read = read_profile(profile)
+        return read.theta, [resume_profile(read, profile, e).theta for e in environments]
     except ProfileError as exc:
-        fail(str(exc))
-    for e in environments:
-        if not any(t in theta0 for t in e.types):
-            fail(f"profile {profile} is for obstacle types {', '.join(theta0)}; "
-                 f"environment {e.name} has {', '.join(e.types)}")
-    return theta0
+        kept = "; replay only reads it, so it is left as it is" if exc.action == "backup" else ""
+        fail(f"{exc}{kept}")
 
 
 def _picture_files(out: Path, environments, tag: str) -> list[Path]:
