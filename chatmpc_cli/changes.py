@@ -68,19 +68,27 @@ class ThetaChanges:
 
     def set_gamma(self, name: str, value: float) -> Change:
         """Set one type's gamma directly (``/set vase=0.3``); the type's case does not matter."""
-        shown = " ".join(str(name).split())
-        t = match_type(shown, self.env.types)
-        if t is None:
-            raise SessionError(
-                f"no obstacle of type '{shown}' in environment {self.env.name}; types are {', '.join(self.env.types)}"
-            )
-        problem = gamma_problem(value)
-        if problem:
-            raise SessionError(f"gamma for {t} {problem}")
+        return self.set_gammas([(name, value)])
+
+    def set_gammas(self, pairs) -> Change:
+        """Set several types' gammas in one change (``/set vase=0.3 toy=0.2``, the pairs of
+        ``theta.assignments``): all of them, or none when one names no type or is out of bounds."""
+        values: dict[str, float] = {}
+        for name, value in pairs:
+            shown = " ".join(str(name).split())
+            t = match_type(shown, self.env.types)
+            if t is None:
+                raise SessionError(f"no obstacle of type '{shown}' in environment {self.env.name}; "
+                                   f"types are {', '.join(self.env.types)}")
+            problem = gamma_problem(value) or (f"is given twice ({values[t]:g} and {value:g})" if t in values else None)
+            if problem:
+                raise SessionError(f"gamma for {t} {problem}")
+            values[t] = float(value)
         before, state_before = dict(self.theta), self.update_state
-        self.theta[t] = float(value)
-        self.update_state = {k: v for k, v in state_before.items() if k != t}   # a new start for t's steps
-        return self._record("set", before, note=f"{t} set to {value:g}", state_before=state_before)
+        self.theta.update(values)
+        self.update_state = {k: v for k, v in state_before.items() if k not in values}   # a new start for their steps
+        note = ", ".join(f"{t} set to {g:g}" for t, g in values.items())
+        return self._record("set", before, note=note, state_before=state_before)
 
     def reset(self) -> Change:
         """theta back to gamma0 (the start values of every type)."""

@@ -27,7 +27,7 @@ Commands:
   /help             this text
   /gamma            show θ
   /history          the trials so far, with their prompts
-  /set TYPE=VALUE   set one γ directly, VALUE in {BOUNDS_TEXT}  (e.g. /set glass table=0.3)
+  /set TYPE=VALUE   set γ directly, VALUE in {BOUNDS_TEXT}  (e.g. /set glass table=0.3, or several: /set vase=0.3 toy=0.2)
   /undo             back to θ before the last prompt or /set (the robot drives again)
   /reset            θ back to its start values (gamma0)
   /env NAME|PATH    switch environment, keeping θ (e.g. /env B)
@@ -88,20 +88,18 @@ class SlashCommands:
         return True
 
     def set(self, arg: str) -> None:
-        from .theta import parse_number, split_assignment
+        from .theta import SEVERAL, assignments
 
-        try:
-            type_name, number = split_assignment(arg)
-        except ValueError:
-            self.problem("usage: /set TYPE=VALUE, for example /set vase=0.3")
+        if "=" not in arg:
+            self.problem(f"usage: /set TYPE=VALUE, for example /set vase=0.3; {SEVERAL}")
             return
         try:
-            value = parse_number(number)
+            pairs = assignments(arg, self.session.env.types)
         except ValueError as exc:
             self.problem(f"/set: {exc}")
             return
         try:
-            change = self.session.set_gamma(type_name, value)
+            change = self.session.set_gammas(pairs)
         except SessionError as exc:
             self.problem(str(exc))
             return

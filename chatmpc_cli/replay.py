@@ -123,7 +123,7 @@ def check_lines(path: Path, lines: Sequence[Line], env: Environment,
     """Check, before anything runs, that every /set names a type of the environment
     it will be in and every /env loads (raises PromptFileError or ConfigError)."""
     from .environment import ConfigError
-    from .theta import match_type, split_assignment
+    from .theta import assignments, gamma_problem, match_type
 
     for line in lines:
         if line.command == "env":
@@ -132,23 +132,29 @@ def check_lines(path: Path, lines: Sequence[Line], env: Environment,
             except ConfigError as exc:
                 raise PromptFileError(f"{path}: line {line.number}: {exc}") from None
         elif line.command == "set":
-            name = split_assignment(line.argument)[0]
-            if match_type(name, env.types) is None:
-                raise PromptFileError(f"{path}: line {line.number}: /set: no obstacle of type '{name[:40]}' in "
-                                      f"environment {env.name}; types are {', '.join(env.types)}")
+            try:
+                pairs = assignments(line.argument, env.types)
+            except ValueError as exc:
+                raise PromptFileError(f"{path}: line {line.number}: /set: {exc}") from None
+            for name, value in pairs:
+                if match_type(name, env.types) is None:
+                    raise PromptFileError(f"{path}: line {line.number}: /set: no obstacle of type '{name[:40]}' in "
+                                          f"environment {env.name}; types are {', '.join(env.types)}")
+                problem = gamma_problem(value)
+                if problem:
+                    raise PromptFileError(f"{path}: line {line.number}: /set: gamma for {name[:40]} {problem}")
 
 
 def apply_line(session: Session, line: Line) -> str:
     """Carry out one line (a sentence or a command) on the session; return a note
     when it could not change anything (``/undo`` with nothing to undo)."""
-    from .theta import parse_number, split_assignment
+    from .theta import assignments
 
     command = line.command
     if command is None:
         session.prompt(line.text)
     elif command == "set":
-        name, value = split_assignment(line.argument)
-        session.set_gamma(name, parse_number(value))
+        session.set_gammas(assignments(line.argument, session.env.types))
     elif command == "env":
         session.switch(line.argument)
     elif command == "undo":

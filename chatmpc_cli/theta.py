@@ -10,6 +10,7 @@ that the goal is out of reach within any sensible number of steps.
 from __future__ import annotations
 
 import math
+import re
 from typing import Mapping, Sequence, TypeVar
 
 T = TypeVar("T")
@@ -60,6 +61,41 @@ def split_assignment(text: str) -> tuple[str, str]:
     if not sep or not name or not value.strip():
         raise ValueError(f"{text.strip()!r}: expected TYPE=VALUE, for example vase=0.2")
     return name, value.strip()
+
+
+SEVERAL = "several as TYPE=VALUE separated by spaces or commas, for example vase=0.3 toy=0.2"
+
+
+def assignments(text: str, types: Sequence[str]) -> list[tuple[str, float]]:
+    """``"vase=0.3 toy=0.2"`` or ``"glass table=0.3, toy=0.2"`` -> the (name, value) pairs,
+    the names as typed (``match_type`` finds their types).  One ``TYPE=VALUE`` whose type is
+    known is read as ``split_assignment`` reads it (a type may hold '='); otherwise each
+    value is what follows an '=' up to a space or comma.  ValueError says which part is wrong."""
+    text = str(text).strip().rstrip(",").strip()
+    name, number = split_assignment(text)
+    if text.count("=") == 1 or match_type(name, types) is not None:
+        return [(name, _number(number, name, bool(re.search(r"[\s,]", number))))]
+    pieces = text.split("=")
+    names, numbers = [pieces[0]], []
+    for middle in pieces[1:-1]:
+        number, rest = (re.split(r"[\s,]+", middle.strip(" ,"), maxsplit=1) + [""])[:2]
+        numbers.append(number)
+        names.append(rest.strip(" ,"))
+    numbers.append(pieces[-1].strip())
+    out = []
+    for name, number in zip(names, numbers):
+        name = " ".join(name.split())
+        if not name or not number:
+            raise ValueError(f"{name or number or '='!r} is not TYPE=VALUE; give {SEVERAL}")
+        out.append((name, _number(number, name, True)))
+    return out
+
+
+def _number(text: str, name: str, several: bool) -> float:
+    try:
+        return parse_number(text)
+    except ValueError as exc:
+        raise ValueError(f"{name}: {exc}" + (f"; give {SEVERAL}" if several else "")) from None
 
 
 def parse_number(text: str) -> float:

@@ -117,3 +117,77 @@ def test_chat_and_replay_find_the_same_profile_corrupt(tmp_path, monkeypatch, st
     session, remarks = open_session(load_environment("A"), tmp_path / "c.json", out=tmp_path)
     assert "field 'updater_state.vase" in remarks[0] and "moved it to" in remarks[0]
     assert [p.read_text() for p in tmp_path.glob("c.json.bak-*")] == [content]
+
+
+class _SetProbe:
+    """The chat's /set on a real session; what it says is kept, the trial after a change is not run."""
+
+    def __init__(self, env_text: str | None = None, tmp_path=None):
+        from chatmpc_cli.chat_commands import SlashCommands
+        from chatmpc_cli.session import Session
+
+        env = load_environment("A")
+        if env_text is not None:
+            (tmp_path / "g.yaml").write_text(env_text)
+            env = load_environment(tmp_path / "g.yaml")
+        self.session, self.problems, self.changes = Session(env, draw=False), [], []
+        self.command = SlashCommands.command.__get__(self)
+        self.set = SlashCommands.set.__get__(self)
+        self.problem, self.after_change = self.problems.append, self.changes.append
+
+
+GLASS = GOOD_ENV.replace("type: toy,  position", "type: glass table, position")
+
+
+@pytest.mark.parametrize("line, theta", [
+    ("/set vase=0.3 toy=0.2", {"vase": 0.3, "toy": 0.2}),
+    ("/set vase=0.3, toy=0.2", {"vase": 0.3, "toy": 0.2}),
+    ("/set VASE = 0.3 ,Toy=0.2,", {"vase": 0.3, "toy": 0.2}),
+    ("/set toy=0.2", {"vase": 0.4, "toy": 0.2}),
+])
+def test_one_set_sets_several_types_in_one_change(line, theta):
+    probe = _SetProbe()
+    probe.command(line)
+    assert not probe.problems and probe.session.theta == theta and len(probe.changes) == 1
+    assert probe.session.history[-1].kind == "set"
+
+
+def test_several_assignments_with_a_type_name_holding_spaces(tmp_path):
+    probe = _SetProbe(GLASS, tmp_path)
+    probe.command("/set glass table=0.3 vase=0.2")
+    assert not probe.problems and probe.session.theta == {"vase": 0.2, "glass table": 0.3}
+    probe.command("/set Glass  Table=0.5")
+    assert probe.session.theta == {"vase": 0.2, "glass table": 0.5}
+
+
+@pytest.mark.parametrize("line, words", [
+    ("/set vase=0.3 cat=0.2", "no obstacle of type 'cat' in environment A; types are vase, toy"),
+    ("/set vase=0.3 toy=1.5", "gamma for toy must lie in [0.01, 1]"),
+    ("/set vase=0.3 toy", "vase: '0.3 toy' is not a number; give several as TYPE=VALUE separated by spaces or commas"),
+    ("/set vase=0.3toy=0.2", "vase: '0.3toy' is not a number; give several as TYPE=VALUE"),
+    ("/set vase=0.3 vase=0.2", "gamma for vase is given twice (0.3 and 0.2)"),
+    ("/set vase", "usage: /set TYPE=VALUE, for example /set vase=0.3; several as TYPE=VALUE"),
+])
+def test_several_assignments_all_or_nothing_saying_which_part_is_wrong(line, words):
+    probe = _SetProbe()
+    probe.command(line)
+    assert len(probe.problems) == 1 and words in probe.problems[0], probe.problems
+    assert probe.session.theta == {"vase": 0.4, "toy": 0.4} and not probe.changes
+
+
+def test_a_prompt_file_sets_several_types_as_the_chat_does(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "p.txt").write_text("/set vase=0.3 toy=cat\n")
+    outcome, result = invoke("rules: /set", "replay", "p.txt", "--env", "A")
+    assert outcome == "error" and "p.txt: line 1: /set" in result.stderr, explain(outcome, result)
+    assert "'cat' is not a number" in result.stderr and not (tmp_path / "chatmpc-out").exists()
+    (tmp_path / "p.txt").write_text("/set vase=0.3 cat=0.2\n")
+    outcome, result = invoke("rules: /set", "replay", "p.txt", "--env", "A")
+    assert outcome == "error" and "line 1: /set: no obstacle of type 'cat'" in result.stderr, explain(outcome, result)
+    (tmp_path / "p.txt").write_text("/set vase=0.3, toy=0.2\n")
+    outcome, result = invoke("rules: /set", "replay", "p.txt", "--env", "A", "--json", "r.json")
+    assert outcome == "accepted", explain(outcome, result)
+    import json
+
+    trials = json.loads((tmp_path / "r.json").read_text())
+    assert '"gamma": {"vase": 0.3, "toy": 0.2}' in json.dumps(trials)
