@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from conftest import chatmpc
+from conftest import chatmpc, this_checkout
 
 pexpect = pytest.importorskip("pexpect")
 
@@ -92,7 +92,7 @@ def test_chat_through_piped_input(tmp_path):
     stdin = "\n".join(lines).encode() + b"\n"
     stdin = stdin.replace(b"/help\n", b"/help\n\xff\xfe not utf-8\n")
     result = subprocess.run([sys.executable, "-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
-                            cwd=tmp_path, input=stdin, capture_output=True, timeout=300)
+                            cwd=tmp_path, env=this_checkout(), input=stdin, capture_output=True, timeout=300)
     text, err = result.stdout.decode(), result.stderr.decode()
     assert result.returncode == 0, err
     assert "Trial 1 in A (no prompt)" in text
@@ -126,7 +126,7 @@ def test_chat_through_piped_input(tmp_path):
 
 
 def spawn(*args, cwd, columns=120):
-    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "COLUMNS": str(columns), "TERM": "xterm"}
+    env = {**this_checkout(), "PROMPT_TOOLKIT_NO_CPR": "1", "COLUMNS": str(columns), "TERM": "xterm"}
     return pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", *map(str, args)], cwd=str(cwd), env=env,
                          encoding="utf-8", timeout=180, dimensions=(50, columns))
 

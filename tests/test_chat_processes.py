@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import this_checkout
+
 pexpect = pytest.importorskip("pexpect")
 pytestmark = pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="reads the process table in /proc")
 
@@ -65,7 +67,7 @@ def described(path) -> str:
 
 
 def start_in_terminal(out: Path):
-    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm", "COLUMNS": "100"}
+    env = {**this_checkout(), "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm", "COLUMNS": "100"}
     child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
                           cwd=str(out.parent), env=env, encoding="utf-8", timeout=180, dimensions=(50, 100))
     child.expect("chatmpc>")
@@ -112,7 +114,7 @@ def test_a_signal_while_keys_arrive_still_ends_the_chat(tmp_path, delay):
     """SIGTERM while the line editor is busy with typed keys: the chat leaves as on /quit
     (raised inside one of the event loop's callbacks, it used to stop at "Press ENTER to continue")."""
     out = tmp_path / "out"
-    env = {**os.environ, "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm"}
+    env = {**this_checkout(), "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm"}
     child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
                           cwd=str(tmp_path), env=env, encoding="utf-8", timeout=120, dimensions=(50, 100))
     child.expect("chatmpc>")
@@ -130,8 +132,8 @@ def test_a_signal_while_keys_arrive_still_ends_the_chat(tmp_path, delay):
 def test_a_chat_on_a_pipe_leaves_nothing_running(tmp_path, name):
     out = tmp_path / "out"
     chat = subprocess.Popen([sys.executable, "-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
-                            cwd=tmp_path, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            cwd=tmp_path, env=this_checkout(), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
     try:
         chat.stdin.write("/set vase=0.2\n")
         chat.stdin.flush()

@@ -18,6 +18,7 @@ import time
 import pytest
 
 from chatmpc_cli.profile import ProfileError, ProfileLock
+from conftest import this_checkout
 from hostile import explain, invoke
 
 
@@ -70,7 +71,7 @@ def test_two_chats_on_one_profile_lose_nothing(tmp_path):
     """The first chat is a process of its own; the others run here, one after the other."""
     profile = tmp_path / "s.json"
     first = subprocess.Popen([sys.executable, "-m", "chatmpc_cli", "chat", "--env", "A", "--profile", str(profile),
-                              "--out", str(tmp_path / "one")], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                              "--out", str(tmp_path / "one")], env=this_checkout(), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
     while not _held(tmp_path / ".s.json.lock") and time.monotonic() < deadline:

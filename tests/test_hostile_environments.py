@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 from chatmpc_cli import fields as F
 from chatmpc_cli.environment import ConfigError
 from chatmpc_cli.environment_file import load_environment
+from conftest import this_checkout
 from hostile import GOOD_ENV, STABLE, explain, invoke, record
 
 GOOD = yaml.safe_load(GOOD_ENV)
@@ -217,7 +218,6 @@ def test_extreme_environments_within_the_limits_run_and_give_standard_json(start
 
 @pytest.mark.slow
 def test_ctrl_c_stops_a_long_run_at_once_and_writes_nothing_half_done(tmp_path):
-    import os
     import signal
     import sys
     import time
@@ -226,7 +226,7 @@ def test_ctrl_c_stops_a_long_run_at_once_and_writes_nothing_half_done(tmp_path):
     # u_max so small that the goal is out of reach: all 1000 steps run, unless interrupted
     (tmp_path / "long.yaml").write_text(GOOD_ENV + "controller: {horizon: 100, max_steps: 1000, u_max: 1e-4}\n")
     child = pexpect.spawn(sys.executable, ["-m", "chatmpc_cli", "run", "--env", "long.yaml", "--out", "o",
-                                           "--json", "r.json"], cwd=str(tmp_path), env={**os.environ, "TERM": "xterm"},
+                                           "--json", "r.json"], cwd=str(tmp_path), env={**this_checkout(), "TERM": "xterm"},
                           encoding="utf-8", timeout=120, dimensions=(40, 200))
     child.expect("Running in T")                         # the progress bar: the episode is under way
     child.kill(signal.SIGINT)

@@ -17,6 +17,7 @@ import time
 import pytest
 
 from chatmpc_cli.profile import ProfileLock, read_profile
+from conftest import this_checkout
 from hostile import explain, invoke, record
 
 SAVER = """
@@ -95,7 +96,8 @@ def test_kill_9_of_a_real_chat_mid_session_then_a_clean_restart(tmp_path):
     out = tmp_path / "o"
     lines = "".join(f"/set vase={0.2 + 0.05 * (k % 6):.2f}\n" for k in range(200))
     child = subprocess.Popen([sys.executable, "-m", "chatmpc_cli", "chat", "--env", "A", "--out", str(out)],
-                             stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, text=True)
+                             env=this_checkout(), stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, text=True)
     child.stdin.write(lines)
     child.stdin.flush()
     profile = out / "profile.json"

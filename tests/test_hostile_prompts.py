@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 from chatmpc_cli.inputs import iter_lines, split_lines
 from chatmpc_cli.replay import COMMANDS, PromptFileError, read_prompt_file
+from conftest import this_checkout
 from hostile import STABLE, explain, invoke, record
 
 PIECES = ["Separate from the vase.", "You don't have to be so careful about the toy.", "/set vase=0.1", "/set toy=2",
@@ -215,7 +216,7 @@ def test_ctrl_c_stops_a_replay_at_once_and_kill_9_keeps_the_finished_trials(tmp_
     for how in (signal.SIGINT, signal.SIGKILL):
         out = tmp_path / how.name
         child = subprocess.Popen([sys.executable, "-m", "chatmpc_cli", "replay", prompts, "--env", "B", "--out", out],
-                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                 env=this_checkout(), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         progress = out / "replay-progress.jsonl"
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and (not progress.exists() or progress.read_text().count("\n") < 6):

@@ -191,3 +191,25 @@ def test_a_prompt_file_sets_several_types_as_the_chat_does(tmp_path, monkeypatch
 
     trials = json.loads((tmp_path / "r.json").read_text())
     assert '"gamma": {"vase": 0.3, "toy": 0.2}' in json.dumps(trials)
+
+
+def test_every_process_the_tests_start_runs_this_checkout():
+    """A chatmpc process started by a test gets ``conftest.this_checkout()``'s environment,
+    so that it runs the checkout the tests run in, not an installed chatmpc_cli."""
+    import ast
+    from pathlib import Path
+
+    missing = []
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        source = path.read_text(encoding="utf-8")
+        tree = ast.parse(source)
+        from_helper = {t.id for node in ast.walk(tree) if isinstance(node, ast.Assign)
+                       and "this_checkout(" in ast.get_source_segment(source, node.value)
+                       for t in node.targets if isinstance(t, ast.Name)}
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and "'chatmpc_cli'" in ast.dump(node) and "'-m'" in ast.dump(node):
+                env = next((k.value for k in node.keywords if k.arg == "env"), None)
+                text = "" if env is None else ast.get_source_segment(source, env)
+                if "this_checkout(" not in text and text not in from_helper:
+                    missing.append(f"{path.name}:{node.lineno}")
+    assert not missing, f"processes started without this_checkout(): {', '.join(missing)}"

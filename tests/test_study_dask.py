@@ -13,9 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, chatmpc
+from conftest import chatmpc, this_checkout
 
-ENV = {**os.environ, "PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg"}
+ENV = {**this_checkout(), "MPLBACKEND": "Agg"}
 STUDY = ("study", "--env", "A", "--env", "B", "--random", "1", "--users", "5", "--budget", "4", "--seed", "3")
 
 
