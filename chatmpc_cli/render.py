@@ -25,13 +25,34 @@ MISSED = "#d00000"
 FONT = 8
 
 
+# type names in any script: DejaVu Sans first, then wider fonts where installed, and last
+# matplotlib's own Last Resort font, whose placeholder glyphs cover every code point
+FONTS = ("DejaVu Sans", "Noto Sans", "Noto Sans CJK JP", "Noto Sans CJK SC", "Droid Sans Fallback",
+         "WenQuanYi Zen Hei", "Arial Unicode MS", "Last Resort High-Efficiency")
+
+
 def _pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    _fonts(matplotlib)
     return plt
+
+
+def _fonts(matplotlib) -> None:
+    """Text in any script is drawn: the installed fonts of FONTS as matplotlib's fallback
+    list.  Without the Last Resort font (matplotlib before 3.10) a missing glyph is drawn
+    as a box, without the four warnings per glyph and drawing matplotlib would give."""
+    import warnings
+
+    from matplotlib import font_manager
+
+    installed = {f.name for f in font_manager.fontManager.ttflist}
+    matplotlib.rcParams["font.family"] = [f for f in FONTS if f in installed] or ["sans-serif"]
+    if FONTS[-1] not in installed:
+        warnings.filterwarnings("ignore", message=r"Glyph \d+ .*missing from font")
 
 
 def env_title(name: str) -> str:

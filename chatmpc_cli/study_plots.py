@@ -39,11 +39,9 @@ def median_of(values: Sequence[float]) -> float:
 
 
 def _figure(width=7.5, height=4.5):
-    import matplotlib
+    from .render import _pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(width, height), dpi=120)
     return plt, fig, ax
 

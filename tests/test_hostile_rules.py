@@ -213,3 +213,29 @@ def test_every_process_the_tests_start_runs_this_checkout():
                 if "this_checkout(" not in text and text not in from_helper:
                     missing.append(f"{path.name}:{node.lineno}")
     assert not missing, f"processes started without this_checkout(): {', '.join(missing)}"
+
+
+def test_a_type_name_in_another_script_is_drawn_without_glyph_warnings(tmp_path):
+    from conftest import chatmpc
+
+    (tmp_path / "e.yaml").write_text(GOOD_ENV.replace("type: vase", "type: 花瓶").replace("type: toy", "type: игрушка"))
+    result = chatmpc("run", "--env", "e.yaml", "--out", "o", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "Glyph" not in result.stderr and "missing from font" not in result.stderr, result.stderr
+    (picture,) = (tmp_path / "o").glob("run-T-*.png")
+    assert picture.stat().st_size > 0
+
+
+def test_the_pictures_fall_back_to_a_font_that_has_every_glyph():
+    import matplotlib
+    from matplotlib import font_manager
+    from matplotlib.ft2font import FT2Font
+
+    from chatmpc_cli.render import _pyplot
+
+    _pyplot()
+    families = matplotlib.rcParams["font.family"]
+    assert families[0] == "DejaVu Sans" and len(families) > 1
+    fonts = [FT2Font(font_manager.findfont(font_manager.FontProperties(family=[f]), fallback_to_default=False))
+             for f in families]
+    assert all(any(ord(ch) in f.get_charmap() for f in fonts) for ch in "花瓶игрушка")
