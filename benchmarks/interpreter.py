@@ -46,7 +46,7 @@ INTENTS = ROOT / "tests" / "data" / "intents"
 TEST2 = INTENTS / "heldout" / "test2.tsv"
 # test3 ... test8: each in rooms no other set has, held out until its first measurement;
 # a new held-out set goes next to them as heldout9/test9.tsv
-HELD_OUT = {f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 21)}
+HELD_OUT = {f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 23)}
 PROMPT_SETS = ("dev", "dev2", "test", "test2", *HELD_OUT)      # prompts in rooms, by category
 PAPER_PROMPTS = {"Separate from the vase.": "vase=-1,toy=0",
                  "You don't have to be so careful about the toy.": "vase=0,toy=+1"}

@@ -323,7 +323,7 @@ def test_replay_never_asks_and_records_the_reason(room):
 
 SETS = {"dev": INTENTS / "dev.tsv", "dev2": INTENTS / "dev2.tsv", "test": INTENTS / "test.tsv",
         "test2": INTENTS / "heldout" / "test2.tsv",
-        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 21)}}
+        **{f"test{k}": INTENTS / f"heldout{k}" / f"test{k}.tsv" for k in range(3, 23)}}
 
 
 def read_set(name):
@@ -349,30 +349,36 @@ def read_set(name):
 # 94.6 %, 3, 3.1 %; test13 and test14 (written apart, measured together after test11 and test12 were read)
 # 92.7 %, 11, 3.8 % and 93.5 %, 7, 4.6 %; test15 and test16 (the same, after test13, test14 and a review
 # were read) 96.2 %, 4, 3.8 % and 95.8 %, 3, 4.6 %; test17 and test18 (the same, after test15, test16 and a
-# second review were read) 97.3 %, 3, 1.5 % and 94.6 %, 5, 3.5 %. All have been seen since, so meeting the target on them proves nothing; a new held-out
+# second review were read) 97.3 %, 3, 1.5 % and 94.6 %, 5, 3.5 %; test19 and test20 (the same, after test17
+# and test18 were read) 95.4 %, 5, 1.9 % and 95.0 %, 4, 1.9 %; test21 and test22 (the same, after test19,
+# test20 and the older sets' reversed entries were read) 97.7 %, 1, 3.5 % and 92.7 %, 4, 3.8 %. All have been seen since, so meeting the target on them proves nothing; a new held-out
 # set will.
 @pytest.mark.slow
 @pytest.mark.parametrize("name, exact, reversed_entries, asked_share", [
     ("dev", 0.98, 1, 0.05),           # measured 99.2 %, 0, 0.8 %
-    ("dev2", 0.96, 3, 0.05),          # measured 97.8 %, 1, 2.2 %
-    ("test", 0.965, 2, 0.05),         # measured 97.6 %, 1, 2.4 %
-    ("test2", 0.965, 3, 0.05),        # measured 98.1 %, 2, 3.0 %
-    ("test3", 0.965, 2, 0.05),        # measured 98.2 %, 1, 1.8 %
-    ("test4", 0.965, 1, 0.05),        # measured 98.3 %, 0, 3.3 %
+    ("dev2", 0.96, 3, 0.05),          # measured 98.2 %, 0, 2.2 %
+    ("test", 0.965, 2, 0.05),         # measured 98.0 %, 0, 1.6 %
+    ("test2", 0.965, 3, 0.05),        # measured 98.9 %, 0, 2.2 %
+    ("test3", 0.965, 2, 0.05),        # measured 98.5 %, 0, 1.8 %
+    ("test4", 0.965, 1, 0.05),        # measured 98.3 %, 0, 2.9 %
     ("test5", 0.97, 2, 0.05),         # measured 98.8 %, 0, 1.9 %
     ("test6", 0.97, 1, 0.05),         # measured 98.5 %, 0, 2.7 %
     ("test7", 0.955, 3, 0.05),        # measured 97.3 %, 2, 2.7 %
-    ("test8", 0.93, 5, 0.05),         # measured 94.6 %, 4, 3.5 %
+    ("test8", 0.945, 2, 0.05),        # measured 96.2 %, 0, 2.7 %
     ("test9", 0.95, 1, 0.05),         # measured 96.2 %, 0, 1.2 %
     ("test10", 0.955, 1, 0.05),       # measured 96.5 %, 0, 2.7 %
     ("test11", 0.975, 1, 0.05),       # measured 99.2 %, 0, 1.5 %
-    ("test12", 0.945, 1, 0.05),       # measured 95.4 %, 1, 2.7 %
-    ("test13", 0.96, 1, 0.05),        # measured 96.9 %, 0, 3.1 %
+    ("test12", 0.945, 1, 0.05),       # measured 95.8 %, 0, 2.3 %
+    ("test13", 0.96, 1, 0.05),        # measured 96.9 %, 0, 2.7 %
     ("test14", 0.965, 1, 0.05),       # measured 97.3 %, 0, 4.2 %
     ("test15", 0.965, 2, 0.05),       # measured 97.3 %, 1, 3.1 %
-    ("test16", 0.965, 1, 0.05),       # measured 97.3 %, 0, 4.2 %
+    ("test16", 0.965, 1, 0.05),       # measured 97.7 %, 0, 4.2 %
     ("test17", 0.975, 1, 0.05),       # measured 98.5 %, 0, 1.2 %
-    ("test18", 0.95, 2, 0.05),        # measured 95.8 %, 2, 3.1 %
+    ("test18", 0.95, 2, 0.05),        # measured 96.2 %, 1, 3.1 %
+    ("test19", 0.965, 1, 0.05),       # measured 97.3 %, 0, 1.2 %
+    ("test20", 0.96, 1, 0.05),        # measured 96.9 %, 0, 1.2 %
+    ("test21", 0.97, 1, 0.05),        # measured 97.7 %, 0, 3.5 %
+    ("test22", 0.935, 1, 0.05),       # measured 94.2 %, 0, 2.7 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):
     rows = read_set(name)

@@ -175,6 +175,44 @@ def paper():
     (YARD, "don't skip the detour around the goat", {"goat": -1}),
     (("skip", "pallet", "driver"), "skip the chatter and get going", {}),
     (PARLOUR, "which nurse is on duty tonight?", {}),
+    # drifting towards it approaches (told of the last run, it went too close); "nothing wrong with"
+    (PARLOUR, "don't let yourself drift towards the orchid", {"orchid": -1}),
+    (PARLOUR, "you drifted towards the nurse again", {"nurse": -1}),
+    (ROOM, "Nothing wrong with passing nearer the sofa.", {"sofa": +1}),
+    # running into the path, not a single knock, what happens if it tips, folded away, liking the robot
+    (YARD, "the child might run into your path", {"child": -1}),
+    (YARD, "the crate can't take a single knock", {"crate": -1}),
+    (YARD, "if the crate tips over the eggs inside are done for", {"crate": -1}),
+    (YARD, "if you knock the crate over it's no big deal", {"crate": +1}),
+    (YARD, "if you tip the crate over, who cares", {"crate": +1}),
+    (ROOM, "the bicycle is folded up by the door", {"bicycle": +1}),
+    (YARD, "the gardener loves the robot passing by", {"gardener": +1}),
+    (YARD, "you aren't going to knock the gardener over, so stop avoiding him", {"gardener": +1}),
+    # a label and what is asked of it; a second predicate after "and" is no question; "when" sets a scene
+    (YARD, "goat: stay away / crate - closer is fine", {"goat": -1, "crate": +1}),
+    (YARD, "the goat was just fed and is still nervous", {"goat": -1}),
+    (YARD, "the goat gets jumpy and kicks when things come near", {"goat": -1}),
+    # "an enormous detour" told of the last run is too much of it; "detour around it" asks for one
+    (ROOM, "you took a massive detour around the sofa", {"sofa": +1}),
+    (ROOM, "please detour around the cat", {"cat": -1}),
+    # "..., the Y not so much" says the opposite of the clause before
+    (ROOM, "the sofa is fine to brush past, the cat not so much", {"sofa": +1, "cat": -1}),
+    # a full load in the arms, what it does not want to spill, what splatters
+    (YARD, "the gardener is balancing a tray of seedlings", {"gardener": -1}),
+    (YARD, "the child has a glass of juice she doesn't want to spill", {"child": -1}),
+    (YARD, "the crate of paint splatters if it gets knocked", {"crate": -1}),
+    # a review at those rules' edges: badly behaved, a warning of a knock to come, "I don't want you
+    # to skip the detour", "why did you skip it", not familiar with robots at all, ", but the Y needs
+    # room" after "everything else", broken glass is no glass type, a label after a dash
+    (YARD, "the goat is badly-behaved around machines", {"goat": -1}),
+    (YARD, "you're going to knock the crate over if you keep cutting it that fine", {"crate": -1}),
+    (YARD, "I don't want you to skip the detour around the goat", {"goat": -1}),
+    (YARD, "why did you skip the detour around the child?", {"child": -1}),
+    (YARD, "the gardener isn't familiar with robots at all", {"gardener": -1}),
+    (YARD, "everything else can be passed closely, but the goat needs room",
+     {"child": +1, "crate": +1, "gardener": +1, "goat": -1}),
+    (("glass table", "cat", "parasol"), "there's broken glass near the cat", {"cat": -1}),
+    (YARD, "the crate is fine to pass close - the goat, keep clear of it", {"crate": +1, "goat": -1}),
 ])
 def test_readings(paper, types, prompt, expected):
     marker = dict(paper.with_types(types).extract(prompt).marker)

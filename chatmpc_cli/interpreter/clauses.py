@@ -12,7 +12,8 @@ from .text import PLACEHOLDER, _Token, _tokenize
 
 _HARD = re.compile(r"^[.!?;]+$")
 _CLITIC = re.compile(r"['\u2019]s$", re.IGNORECASE)
-_SOFT_PUNCT = {",", ":", "\u2014", "\u2013", "-", "--", "(", ")", "\""}
+_SOFT_PUNCT = {",", ":", "\u2014", "\u2013", "-", "--", "(", ")", "\"", "/"}
+_LABEL_MARKS = {":", "-", "--", "\u2014", "\u2013"}
 _SPLIT_WORDS = {"but", "and", "or", "while", "whereas", "although", "though", "however", "yet",
                 "meanwhile", "also", "plus", "because", "since", "otherwise", "instead", "except", "besides",
                 "excluding"}
@@ -114,6 +115,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
         opens = k == 0 or bool(_HARD.match(tokens[k - 1].text))
         phrase = next((n for n in (2, 1) if tuple(t.low for t in tokens[k:k + n]) in (
             EXCEPT if all_seen else FRONTED if opens else ())), 0)
+        if phrase == 1 and tok.low in ("but", "bar") and k and tokens[k - 1].text == ",":
+            phrase = 0            # "everything else can be passed closely, but the waiter needs room": a clause
         if phrase and any(j in in_mention for j in range(k + phrase, k + phrase + 3)):
             # "everything but the mirror", "all of them apart from the cow", "Apart from the cat, ..."
             close(k, "except", False)
@@ -148,6 +151,8 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
         before = [c for c in same if c.start < seg.start]
         after = [c for c in same if c.start > seg.start]
         host = before[-1] if before else after[0] if after else None
+        if after and (after[0].lead in _LABEL_MARKS and after[0].start == seg.end + 1 or seg.lead in _LABEL_MARKS):
+            host = after[0]       # "scooter - stay away", "... - the ladder, keep clear of it": a label, then what is asked of it
         if host is None:
             seg.bare = False
             content.append(seg)
@@ -187,8 +192,9 @@ def split_units(text: str, types: Sequence[str], mentions: Sequence[Mention] | N
 
 
 def _in_word(tokens: list[_Token], k: int) -> bool:
-    """Is token k the hyphen of a hyphenated word ("well-behaved"), not a dash between clauses?"""
-    return (tokens[k].text == "-" and 0 < k < len(tokens) - 1 and tokens[k - 1].end == tokens[k].start
+    """Is token k the hyphen of a hyphenated word ("well-behaved") or the slash of "and/or", not a
+    dash or a slash between clauses ("closer ok / scooter - stay away")?"""
+    return (tokens[k].text in ("-", "/") and 0 < k < len(tokens) - 1 and tokens[k - 1].end == tokens[k].start
             and tokens[k + 1].start == tokens[k].end and tokens[k - 1].text[-1:].isalpha()
             and tokens[k + 1].text[:1].isalpha())
 

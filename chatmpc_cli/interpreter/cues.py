@@ -25,7 +25,7 @@ CARE = {"careful", "carefully", "cautious", "cautiously", "gentle", "gentler", "
          "bashful", "reluctant", "startles", "startle", "startled", "jumpy", "spooked", "spooks", "flinches",
          "stressed", "anxious", "agitated", "edgy"}
 # what the type is like: only negation turns these around ("it isn't fragile"); read with their plurals
-# ("syringes", polarity._said_of)
+# ("syringes", words.said_of)
 FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive", "priceless", "sharp", "wobbly",
           "wobbles", "wobble", "unstable", "skittish", "breaks", "break", "cracks", "crack", "cracked", "matter",
           "matters", "hurt", "harm", "damage", "scratch", "scratches", "topple", "tip", "tips", "spill", "bite",
@@ -41,7 +41,8 @@ FRAIL = {"fragile", "delicate", "breakable", "precious", "valuable", "expensive"
           "squash", "jumps", "rolls", "deaf", "shears", "secateurs", "pruners", "axe", "hatchet", "cleaver", "machete",
           "cost", "costs", "costly", "pricey", "pricy", "unpredictable", "erratic", "snap", "snappy", "dangle",
           "dangling", "protrude", "protrudes", "protruding", "fold", "pinch", "crystal", "porcelain", "ceramic",
-          "jars", "unwieldy", "soak", "soaks", "drench", "drenches", "splashes"}
+          "jars", "unwieldy", "soak", "soaks", "drench", "drenches", "splashes", "splatters", "splatter",
+          "spatters", "sprays", "squirts"}
 # in a comparison ("you went past it like a maniac"): reckless, be more careful
 RECKLESS = {"maniac", "maniacs", "drunk", "racing", "race", "racer", "bulldozer", "rocket", "lunatic", "madman",
             "crazy", "bull", "cannonball", "missile", "hurricane", "tornado", "speed", "speeding", "rally", "formula"}
@@ -120,6 +121,10 @@ CONTENT = ("liked that you", "loved that you", "liked how you", "loved how you",
            "just right", "same", "as it is", "as before", "as is", "keep doing", "keep it like that", "like last time",
             "unchanged", "well done", "good job", "nice job", "perfect", "was fine", "were fine", "was good",
             "was great", "was right", "right gap", "right distance", "right amount", "exactly right", "spot on", "nicely done", "well judged", "nailed it", "smooth run")
+
+# a shrug at a mishap: it does not matter if the robot comes close ("if you knock it over, who cares")
+SHRUG = ("who cares", "nobody cares", "no one cares", "no big deal", "not a big deal", "doesn't matter", "does not matter",
+         "so what", "no harm done", "no biggie")
 
 FILLER = {"the", "a", "an", "object", "it", "for", "from", "to", "with", "around", "of", "is", "are", "does", "do",
            "and", "but", "as", "much", "bit", "little", "even", "way", "please", "both", "all", "lot", "one", "next",

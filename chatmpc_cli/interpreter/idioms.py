@@ -29,6 +29,10 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"(?:off|the\s+corner|the\s+turn|the\s+detour|the\s+curve)\b", "closer"),
     (r"\btighten(?:ing|ed)?(?:\s+up)?(?=\s+(?:(?:the|your|that|this)\s+(?:turn|line|curve|corner|gap|path|route|arc"
      r"|loop|swing)|a\s+(?:little|bit|touch)|by|past)\b)", "tighter"),
+    # drifting towards it approaches; told of the last run, it went close
+    (r"\b(?:drift|drifting|veer|veering|wander|wandering|stray|straying|lean|leaning|head|heading)\s+(?:over\s+|off\s+)?"
+     r"(?:towards|toward)\b", "approach"),
+    (r"\b(?:drifted|veered|wandered|strayed|leaned|headed)\s+(?:over\s+|off\s+)?(?:towards|toward)\b", "went close to"),
     (r"\bup\s+close\b", "close"),
     (r"\brub\s+(?:shoulders|elbows)\b", "brush"),
     # distance and care
@@ -36,8 +40,12 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
     (r"\barm'?s?\s+length\b", "distance"),
     (r"\bcan(?:no|')?t\s+be\s+too\s+(?:careful|cautious)\b|\bcan\s+never\s+be\s+too\s+(?:careful|cautious)\b",
      "be careful"),
-    (r"\b(?:steer|steering|steered|swerve|swerving|swerved|veer|veering|veered|detour|detouring)\s+"
+    (r"\b(?:steer|steering|steered|swerve|swerving|swerved|veer|veering|veered|detouring)\s+"
      r"(?:around|round|away\s+from)\b", "avoiding"),
+    # "detour" as a verb; "an enormous detour around it" is a noun, and complaints read it so
+    (r"\b(to|you|please|just|and|then|can|could|should|will|would|must|don't|never|always)\s+detour\s+"
+     r"(?:around|round|away\s+from)\b", r"\1 avoiding"),
+    (r"^\s*detour\s+(?:around|round|away\s+from)\b", "avoiding"),
     (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy(?=\s+(?:around|round|near|by|past)\b)", "be gentle"),
     (r"\b(?:go|going|take\s+it|taking\s+it)\s+easy\s+(?:on|with)\s+(?=(?:the\s+object|it|him|her|them)\b)",
      "be gentle with "),                                                               # "go easy on the fish tank"
@@ -102,7 +110,8 @@ _IDIOMS: tuple[tuple[str, str], ...] = (
      r"(?:" + _ANY + r")\b(?:\s+(?:over|down))?(?![^.;!?]*\b(?:but|though|yet|nearly|almost)\b)", "sturdy"),
     # what may dash into the path: "they could run out in front of you"
     (r"\b(?:run|runs|dash|dashes|dart|darts|jump|jumps|step|steps|wander|wanders)\s+(?:out\s+)?"
-     r"(?:in\s+front\s+of|into\s+the\s+path\s+of|right\s+into)\s+(?:you|the\s+robot)\b", "unpredictable"),
+     r"(?:in\s+front\s+of|into\s+the\s+path\s+of|right\s+into|into|across)\s+(?:you|the\s+robot|(?:your|the\s+robot's|"
+     r"its)\s+(?:path|way))\b", "unpredictable"),
     # a complaint asked as "what's with ...": why
     (r"\bwhat'?s\s+(?:up\s+)?with\b", "why"),
     # only soft or worthless things inside: "it only has socks in it"
@@ -128,8 +137,28 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\bcould(?:n't|\s+not)\s+care\s+less\s+(?=how|if|whether|when|where|about\s+(?:the\s+)?(?:robot|robots|you|it|"
      r"machines|being|distance|gap|space))", "does not mind "),
     (r"\bgive\s+way\s+to\b", "make room for"),
-    (r"\b(?:(don't|do\s+not|never)\s+)?(?:skip|drop|ditch|lose|cut\s+out|forget)\s+(?:the|that|this|your|all\s+the)\s+"
-     r"(?:big\s+|huge\s+|wide\s+)?(?:detours?|swerves?|arcs?|loops?|long\s+way\s+round)\b",
+    (r"\b(?:there'?s\s+|there\s+is\s+)?nothing\s+wrong\s+with\b", "it is fine"),
+    (r"\byou(?:'re|\s+are)\s+(?:going\s+to|gonna)\s+(knock|hit|bump|tip|topple|run\s+over|run\s+into)\b", r"you almost \1"),
+    # "you aren't going to knock the intern over": a prediction that it stands firm
+    (r"\byou\s+(?:aren't|are\s+not|'re\s+not|won't|will\s+not)\s+(?:going\s+to\s+|ever\s+)?(?:knock|tip|topple|push)\s+"
+     r"(the\s+object|it|him|her|them)\s+(?:over|down)\b", r"\1 is rock solid"),    # "nothing wrong with getting nearer"
+    # a thing that cannot take a single scuff is fragile
+    (r"\b(?:can't|cannot|can\s+not|mustn't|must\s+not|shouldn't|should\s+not)\s+(?:get|have|take|afford|risk)\s+"
+     r"(?:a\s+single|one|any|even\s+one|even\s+a)\s+(?:scuff|scratch|mark|smudge|dent|stain|bump|knock|chip)\b", "is fragile"),
+    # what happens if it tears is the reason to be careful ("if a flour sack splits we'll be cleaning for a
+    # week"): only with a harm said after it, and never with a shrug ("if you knock it over, who cares")
+    (r"^\s*if\s+(?=(?:[a-z']+\s+){0,4}?(?:rips?|split|splits|tears?|breaks?|tips|tip\s+over|knocks?|spills?|topples?|"
+     r"bursts?|falls|cracks?|smash(?:es)?|goes\s+over)\b(?=[^.;!?]*\b(?:mess|messy|clean|cleaning|everywhere|all\s+over|"
+     r"ruin|ruined|ruins|disaster|hurt|injured|costs?|shatter|shatters|flood|floods|dust|grit|glass|nightmare|trouble|"
+     r"furious|pay|weeks?|hours|days|forever|gone|lost|dead)\b)(?![^.;!?]*\b(?:no\s+big\s+deal|who\s+cares|"
+     r"doesn't\s+matter|does\s+not\s+matter|no\s+harm|nothing\s+happens|no\s+problem|so\s+what|whatever|meh|"
+     r"spares?|plenty\s+more|cheap|fine|okay|ok)\b))", "be careful, if "),
+    (r"\bfolded\s+(?:flat|away|up)\b", "secured"),          # "the ironing board is folded flat against the wall"
+    (r"\b(?:likes|loves|enjoys|like|love|enjoy)\s+(?:the\s+robot|robots|you|it)\s+(?:coming|passing|going|driving|rolling)\b",
+     "is tame"),
+    (r"\b(?:(don't|do\s+not|never|(?:i\s+)?(?:don't|do\s+not)\s+want\s+(?:you\s+)?to|why\s+did\s+you|why'd\s+you|"
+     r"you\s+shouldn't\s+have|you\s+should\s+not\s+have)\s+)?(?:skip|skipped|drop|dropped|ditch|ditched|lose|cut\s+out|forget)\s+"
+     r"(?:the|that|this|your|all\s+the)\s+(?:big\s+|huge\s+|wide\s+)?(?:detours?|swerves?|arcs?|loops?|long\s+way\s+round)\b",
      lambda m: "still make a detour" if m.group(1) else "no detour"),     # "skip the detour around it"
     # what no push moves ("you couldn't knock the object over if you tried"), what cannot hear or see
     (r"\b(?:you\s+)?(?:couldn't|could\s+not)\s+(?:knock|tip|topple|budge|shift|move)\s+(the\s+object|it|him|her|them)"
@@ -170,6 +199,7 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     (r"\b(?:never|rarely|hardly\s+ever|doesn't|does\s+not|won't|will\s+not)\s+(?:even\s+)?(?:gets?|moves?|leaves?|"
      r"stirs?)\s+(?:up\s+)?(?:from|off|out\s+of)?\s*(?:its|his|her|their|the)\s+(?:bed|basket|mat|spot|place|"
      r"cushion|blanket|crate|corner|perch|rock)\b", "stays calm"),
+    (r"\b(?:badly|poorly|not\s+well|not\s+very\s+well)[\s-](?:behaved|trained)\b|\b(?:disobedient|unruly)\b", "unpredictable"),
     (r"\b(?:very\s+|really\s+|so\s+)?(?:well[\s-]trained|well[\s-]behaved|obedient)\b", "tame"),
     (r"\b(?:can't|cannot|can\s+not|won't|will\s+not|doesn't|does\s+not|couldn't)\s+hear\s+(?:you|the\s+robot|it)\b",
      "is deaf"),
@@ -179,6 +209,14 @@ _REWORDED: tuple[tuple[str, str], ...] = (
     # a load in the arms, and no trouble with robots
     (r"\b(carrying|holding|lugging|hauling|balancing)\s+(?:a\s+|an\s+|some\s+)?(?:really\s+|very\s+)?heavy\b",
      r"\1 an unwieldy"),
+    (r"\b(carrying|holding|lugging|balancing)\s+(?:a|an)\s+(?:full\s+|big\s+|loaded\s+|overflowing\s+)?"
+     r"(?:tray|stack|pile|armful|box|bucket|pail|jug|bowl|basket|crate)\s+(?:full\s+)?of\b", r"\1 an unwieldy load of"),
+    (r"\b(carrying|holding|lugging|balancing)\s+(?:a|an)\s+full\s+(?=[a-z]+\b)", r"\1 an unwieldy "),
+    (r"\b(?:doesn't|does\s+not|don't|do\s+not|wouldn't|won't)\s+want\s+to\s+(spill|drop|break|wake|upset|trip|fall|tip|"
+     r"damage|hurt|scratch|knock)\b", r"is afraid to \1"),     # "a bucket of milk he doesn't want to spill"
+    (r"\b(?:isn't|is\s+not|aren't|are\s+not|'s\s+not|'re\s+not)\s+(?:at\s+all\s+|really\s+|very\s+|so\s+)?(?:fine|ok|"
+     r"okay|happy|comfortable|relaxed|cool|experienced|familiar|used)\s+(?:with|around|to)\s+(?:robots?|the\s+robot|you|"
+     r"machines)\b(?:\s+at\s+all)?", " is nervous"),
     (r"\b(?:is|are|'s|'re)\s+(?:totally\s+|perfectly\s+|quite\s+|very\s+|really\s+|so\s+)?(?:fine|ok|okay|happy|"
      r"comfortable|relaxed|cool|experienced|familiar|great|good)\s+(?:with|around)\s+(?:robots?|the\s+robot|you|machines)\b",
      " tame"),

@@ -194,6 +194,7 @@ def _one_slip_at_the_end(window: Sequence[str], words: Sequence[str], exact: Seq
 
 # a type's name said as the verb of an order: first in its clause, then a determiner
 _CLAUSE_OPENERS = {"", ".", "!", "?", ";", ",", "please", "just", "and", "then", "so", "don't", "never"}
+_DEBRIS = {"broken", "shattered", "smashed", "spilled", "spilt", "loose", "stray"}
 _DETERMINERS_AFTER_VERB = {"the", "a", "an", "this", "that", "these", "those", "my", "our", "all"}
 
 
@@ -221,6 +222,8 @@ def own_words_dropped(mentions: list[Mention], lows: Sequence[str],
         if m.kind in ("part", "near") and m.end - m.start == 1 and (
                 before == "to" or after in ("up", "aside")):
             continue          # "took weeks to set up": a verb, not the train set
+        if m.kind == "part" and before in _DEBRIS:
+            continue          # "broken glass near the cat": the glass is no glass table
         if m.end - m.start == 1 and before in _CLAUSE_OPENERS and after in _DETERMINERS_AFTER_VERB \
                 and not lows[m.start].endswith("s"):
             continue          # "skip the small talk": a verb that opens an order, not the skip

@@ -32,20 +32,12 @@ import re
 from dataclasses import dataclass
 
 from .cues import (  # the words this layer reads
-    AVOIDING, AWAY, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CARELESS, CLOSER, CONTACT, CONTACT_PAST, CONTENT,
-    COPULA, DISPOSE, DREAD, EXCESS_CLAUSE, EXCESS_NEXT, FRAIL, FRAIL_VERBS, LESS, LIKING, LOCATIVE, MODALS, MODIFIED,
-    NEAR_MISS, NEAR_MISS_PAST, NEGATORS, NOT_OKAY, NOT_SPACE, PAST, POLITE, PREDICATE_END, QUESTION, RECKLESS,
-    ROOM, SCANT, SCANT_BEFORE, STATE, STATE_BETWEEN, STURDY, THAN_NEEDED, TOWARDS, UN_WORDS, WORRY, YES_NO,
+    AVOIDING, BREAKS, CANCELLING_NEGATORS, CANCELS, CARE, CONTACT, CONTACT_PAST, CONTENT, DREAD, EXCESS_CLAUSE,
+    EXCESS_NEXT, FRAIL, LESS, LIKING, LOCATIVE, MODALS, MODIFIED, NEAR_MISS, NEAR_MISS_PAST, NEGATORS,
+    NOT_OKAY, PAST, POLITE, QUESTION, RECKLESS, ROOM, SCANT, SCANT_BEFORE, SHRUG, STATE, STURDY, THAN_NEEDED,
+    UN_WORDS, WORRY, YES_NO,
 )
-from .idioms import plain
-
-
-def _towards(word: str) -> bool:
-    """A word of going somewhere, or of degree, before "near" ("wandering near", "so near")."""
-    return any(form in TOWARDS for form in (word, word[:-3], word[:-2], word[:-1]))
-
-
-_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?|[,;:.!?]")
+from .words import word_direction, said_of, clause_words
 
 
 @dataclass(frozen=True)
@@ -55,79 +47,12 @@ class Polarity:
     content: bool = False         # content with how it is ("just right", "the same distance"): a vote for none
 
 
-def _words(text: str) -> list[str]:
-    text = plain(text)
-    text = re.sub(r"\b(\w+)n't\b", r"\1 not", text)
-    return _WORD.findall(text)
-
-
-def _state(words: list[str], k: int) -> int:
-    """The sign of a state word said of the type ("is switched off" +1, "is running" -1), else 0."""
-    w = words[k]
-    if w not in STATE or (w in ("on", "off") and (words[k + 1] if k + 1 < len(words) else "") not in PREDICATE_END):
-        return 0
-    j = k - 1
-    while j >= 0 and words[j] in STATE_BETWEEN | {"not"}:
-        j -= 1
-    return STATE[w] if j >= 0 and (words[j] in COPULA or words[j].endswith("'s")) else 0
-
-
-def _base(words: list[str], k: int) -> int:
-    """The direction of words[k] on its own (0 for none)."""
-    w = words[k]
-    if w in STATE:
-        return _state(words, k)
-    nxt = words[k + 1] if k + 1 < len(words) else ""
-    if w == "far" and nxt in ("too", "more", "less", "better", "worse"):
-        return 0
-    if w == "fine":
-        return +1 if k > 0 and words[k - 1] in ("too", "so", "that", "very") else 0
-    prev = words[k - 1] if k > 0 else ""
-    if w == "room" and prev in NOT_SPACE:
-        return 0
-    if w in CONTACT and prev in ("the", "a", "slightest", "any", "one", "light"):
-        return 0
-    if w in LOCATIVE and not _towards(prev):
-        return 0     # "slow down near it", "it is near the door": a place, not a way to go
-    if w in FRAIL_VERBS and (words[0] in ("do", "never", "please", "not") or _ordered_not(words, k)):
-        return +1    # "don't scratch it", "you mustn't wake him": an order about contact, not what it is like
-    if w == "away" and any(v in DISPOSE for v in words[max(0, k - 3):k]):
-        return 0     # "we throw them away anyway": what happens to it, not a distance
-    if w == "way" and prev == "your" and k > 1 and words[k - 2] == "of":
-        return -1    # "out of your way"
-    if w == "back" and nxt in ("home", "then", "when", "in", "at", "there"):
-        return 0     # "my horse back home", "back then": a place or a time
-    if w == "mind" and (nxt.endswith("ing") or nxt in ("not", "if")):
-        return 0     # "would you mind passing": a polite request, no care
-    if w in AWAY or w in CARE or _said_of(w, FRAIL):
-        return -1
-    if _said_of(w, STURDY) or w.endswith("proof") and len(w) > 7:
-        return +1        # sturdy, and bulletproof, shatterproof, childproof ...
-    if w in CLOSER or w in CONTACT or w in CARELESS:
-        return +1
-    return 0
-
-
-def _said_of(word: str, words: set[str]) -> bool:
-    """The word or its singular ("syringes", "cushions") in the set."""
-    return word in words or len(word) > 4 and word.endswith("s") and (word[:-1] in words or word[:-2] in words)
-
-
-def _ordered_not(words: list[str], k: int) -> bool:
-    """Is words[k] under "must not", "should not", "do not" (an order, not a description:
-    "they do not tip" says what they are like)?"""
-    return any(words[j] in ("must", "should", "do", "shall") and words[j + 1] == "not"
-               and not (words[j] == "do" and j > 0 and words[j - 1] in _SUBJECTS) for j in range(max(0, k - 4), k))
-
-
-_SUBJECTS = {"they", "it", "he", "she", "object", "objects", "which", "that", "these", "those"}
-
 
 def _segments(words: list[str]) -> list[tuple[list[str], str]]:
     """The clause cut at its conjunctions and punctuation, each piece with the word before it."""
     out, cur, lead = [], [], ""
     for k, w in enumerate(words):
-        if w == "so" and k + 1 < len(words) and (_base(words, k + 1) or words[k + 1] in MODIFIED):
+        if w == "so" and k + 1 < len(words) and (word_direction(words, k + 1) or words[k + 1] in MODIFIED):
             cur.append(w)     # "so far", "so much": excess, not "so keep clear"
         elif w in BREAKS:
             if cur:
@@ -143,7 +68,7 @@ def _segments(words: list[str]) -> list[tuple[list[str], str]]:
 def _complains(seg: list[str], k: int, excess: bool, past: bool) -> bool:
     """Does the segment complain of too much of seg[k] ("too close", "you kept a huge distance")?"""
     w = seg[k]
-    if _said_of(w, FRAIL) or _said_of(w, STURDY):
+    if said_of(w, FRAIL) or said_of(w, STURDY):
         return False
     if w in WORRY:
         return k > 0 and seg[k - 1] in ("too", "so")
@@ -198,7 +123,7 @@ def _segment_votes(seg: list[str], request: bool = False, opening: bool = True) 
         elif w in ("close", "near") and k + 2 < len(seg) and seg[k + 1] == "to" and seg[k + 2] in CONTACT:
             votes.append((-1, f"{w} to {seg[k + 2]}"))
             k += 2
-        elif (sign := _base(seg, k)) != 0:
+        elif (sign := word_direction(seg, k)) != 0:
             if w in CONTACT and k > 0 and seg[k - 1] in NEAR_MISS:
                 sign, negated = -1, False
             else:
@@ -241,7 +166,7 @@ class _Mood:
         pairs = list(zip(seg, seg[1:]))
         modal = any(w in MODALS for w in seg)
         excess = any(w in EXCESS_CLAUSE for w in seg) or any(
-            a in EXCESS_NEXT and (_base(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
+            a in EXCESS_NEXT and (word_direction(seg, k + 1) or b in MODIFIED) for k, (a, b) in enumerate(pairs)
         ) or any(a == "than" and b in THAN_NEEDED for a, b in pairs)
         return cls(less=any(w in LESS for w in seg),
                    past=not modal and not request and any(w in PAST for w in seg),
@@ -262,8 +187,8 @@ def _harm_first(votes: list[tuple[int, str]]) -> list[tuple[int, str]]:
     """What a thing is like and the state it is in, when they disagree: harm wins, caution first
     ("empty, and they tip over", "weighs 80 kilos but rolls into things", "glued, and still wobbly");
     a direction word said outright is never overruled."""
-    harm = [(s, w) for s, w in votes if s < 0 and (_said_of(w, FRAIL) or w in WORRY or w in CARE)]
-    reassuring = [(s, w) for s, w in votes if s > 0 and (w in STATE or w == "junk" or w == "like" or _said_of(w, STURDY))]
+    harm = [(s, w) for s, w in votes if s < 0 and (said_of(w, FRAIL) or w in WORRY or w in CARE)]
+    reassuring = [(s, w) for s, w in votes if s > 0 and (w in STATE or w == "junk" or w == "like" or said_of(w, STURDY))]
     if harm and reassuring:
         return [v for v in votes if v not in reassuring]
     return votes
@@ -276,7 +201,7 @@ def _comparison(before: list[str], compared: list[str]) -> list[tuple[int, str]]
         # "you swerved like crazy": so much avoiding was too much; "drove past it like crazy" reckless
         return [(+1, "like")] if any(w in AVOIDING for w in before) else [(-1, "like")]
     mood = _Mood.of(before, False)
-    if (mood.past or mood.excess) and any(_said_of(w, FRAIL) or w in DREAD for w in compared):
+    if (mood.past or mood.excess) and any(said_of(w, FRAIL) or w in DREAD for w in compared):
         return [(+1, "like")]
     if before[0] in ("treat", "handle"):
         return [(-1, "like")]
@@ -294,21 +219,23 @@ def _wh_question(words: list[str]) -> bool:
 
 def polarity(text: str) -> Polarity:
     """The direction the clause's words point to, or 0 (see the module's docstring)."""
-    words = _words(text)
+    words = clause_words(text)
     low = " ".join(words)
     if any(re.search(rf"\b{phrase}\b", low) for phrase in CONTENT):
         return Polarity(0, ("=content",), content=True)
     if re.search(r"\b(near miss|close call|close shave)\b", low):
         return Polarity(-1, ("-near miss",))
+    if any(re.search(rf"\b{phrase}\b", low) for phrase in SHRUG):
+        return Polarity(+1, ("+shrug",))
     votes = []
     polite = False
     before = _before_comparison(words)
     for seg, lead in _segments(before):
-        if lead not in ("if", "unless") or polite:     # a condition asks for nothing by itself
-            votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so")))
+        if lead not in ("if", "unless", "when", "whenever") or polite:     # a condition asks for nothing by itself
+            votes.extend(_segment_votes(seg, request=lead == "if", opening=lead not in ("and", "but", "so", ",")))
         polite = any(w in POLITE for w in seg)
     asks = words and (words[0] in YES_NO or _wh_question(words))
-    if not votes and asks and not any(_base(words, k) for k in range(len(words))):
+    if not votes and asks and not any(word_direction(words, k) for k in range(len(words))):
         return Polarity(0, ("=question",), content=True)     # "is the winch what they use?", "what shampoo ...?"
     votes = _harm_first(votes)
     if not votes and before and len(before) < len(words):
