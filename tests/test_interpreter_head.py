@@ -102,7 +102,9 @@ def test_a_token_head_survives_saving_and_averages_its_networks(tmp_path):
 
 
 @pytest.mark.slow
-def test_the_shipped_head_is_trained_for_the_shipped_examples_and_the_default_model():
+def test_the_shipped_head_is_trained_for_the_shipped_examples_and_the_default_model(tmp_path, monkeypatch):
+    """As on a fresh machine: the examples cut by this code, nothing cached."""
+    monkeypatch.setenv("CHATMPC_CACHE_DIR", str(tmp_path))
     head = TokenHead.load(C.shipped_head_path())
     embedder = I.load_embedder()
     assert head.fingerprint == embedder.fingerprint
@@ -121,3 +123,18 @@ def test_an_embedder_without_token_embeddings_gets_no_token_head():
             return np.ones((len(sentences), 3), np.float32)
 
     assert C._shipped_head(Plain()) is None
+
+
+def test_the_cached_grammar_expansion_is_keyed_by_the_code_that_cuts_it(tmp_path, monkeypatch):
+    """A change to the clause splitter changes the examples ("top-heavy" is one word since the
+    hyphen stopped cutting clauses): an expansion cached by older code must not be used."""
+    from chatmpc_cli.interpreter import examples as X
+
+    monkeypatch.setenv("CHATMPC_CACHE_DIR", str(tmp_path))
+    fresh = X._grammar_examples(GRAMMAR)
+    (cached,) = tmp_path.glob("grammar-*.json")
+    cached.write_text('[["the object is bogus", "none"]]', encoding="utf-8")
+    assert X._grammar_examples(GRAMMAR) == [("the object is bogus", "none")]      # the cache is used
+    monkeypatch.setattr(X, "_cutting_code_digest", lambda: b"other cutting code")
+    assert X._grammar_examples(GRAMMAR) == fresh                                  # but not by other code
+

@@ -377,7 +377,7 @@ def read_set(name):
     ("test18", 0.95, 2, 0.05),        # measured 96.2 %, 1, 3.1 %
     ("test19", 0.965, 1, 0.05),       # measured 97.3 %, 0, 1.2 %
     ("test20", 0.96, 1, 0.05),        # measured 96.9 %, 0, 1.2 %
-    ("test21", 0.97, 1, 0.05),        # measured 97.7 %, 0, 3.5 %
+    ("test21", 0.97, 1, 0.05),        # measured 98.1 %, 0, 3.8 %
     ("test22", 0.935, 1, 0.05),       # measured 94.2 %, 0, 2.7 %
 ])
 def test_accuracy_reversed_readings_and_asking(paper, name, exact, reversed_entries, asked_share):

@@ -92,17 +92,23 @@ def _examples(folder: Path | None, grammar: bool) -> tuple[list[tuple[str, str]]
     return examples + paper_examples, examples + generated + paper_examples
 
 
-_GRAMMAR_VERSION = "1"     # bump when expand() or the clause splitter changes what the grammar gives
+# the code that turns the grammar into examples: a change to any of it changes the cached expansion
+_CUTTING_CODE = ("grammar.py", "clauses.py", "mentions.py", "several.py", "text.py")
+
+
+def _cutting_code_digest() -> bytes:
+    here = Path(__file__).resolve().parent
+    return b"".join(hashlib.sha256((here / name).read_bytes()).digest() for name in _CUTTING_CODE)
 
 
 def _grammar_examples(rules: Path) -> list[tuple[str, str]]:
     """The grammar's clauses, cut as the interpreter cuts a prompt; cached on disk (a second
-    or two to compute), keyed by the grammar file."""
+    or two to compute), keyed by the grammar file and the code that expands and cuts it."""
     import json
 
     from .embedding import _cache_dir, _save
 
-    digest = hashlib.sha256(_GRAMMAR_VERSION.encode() + rules.read_bytes()).hexdigest()[:32]
+    digest = hashlib.sha256(_cutting_code_digest() + rules.read_bytes()).hexdigest()[:32]
     path = _cache_dir() / f"grammar-{digest}.json"
     try:
         cached = json.loads(path.read_text(encoding="utf-8"))
