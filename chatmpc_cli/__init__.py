@@ -8,7 +8,7 @@ The package is the paper's Fig. 2, two loops, each block a module::
          ^                  |                        |  a sentence
          | u(k)             | x(k)                   v
       controller.py  C_theta: MPC-CBF by SCP      interpreter/    A = f_up o f_int
-        prediction.py   S_x, S_u and the cost        text, mentions, clauses, polarity, idioms:
+        prediction.py   S_x, S_u and the cost        text, mentions, clauses, polarity, words, idioms:
         subproblem*.py  the convexified problem        what the sentence says of which type
                         (Clarabel direct, cvxpy)     embedding, classifier, token_head: away /
         plan.py         barrier residuals              closer / none per clause (extractor.py)
