@@ -93,7 +93,7 @@ BAD_FILES = [
     ("vector not a list", GOOD.replace("goal: [0.0, 0.0]", "goal: 3"), "field 'goal': must be a list of 2 numbers"),
     ("negative margin", GOOD.replace("margin: 0.5}", "margin: -0.5}", 1), "obstacles[0].margin': must be positive"),
     ("zero dt", GOOD + "controller: {dt: 0}\n", "controller.dt': must be positive"),
-    ("zero horizon", GOOD + "controller: {horizon: 0}\n", "controller.horizon': must be at least 1"),
+    ("zero horizon", GOOD + "controller: {horizon: 0}\n", "controller.horizon': must be at least 2"),
     ("fractional horizon", GOOD + "controller: {horizon: 2.5}\n", "controller.horizon': must be a whole number"),
     ("unknown controller key", GOOD + "controller: {gain: 2}\n", "controller.gain': unknown key"),
     ("goal inside margin", GOOD.replace("goal: [0.0, 0.0]", "goal: [-1.1, -3.2]"),

@@ -76,7 +76,7 @@ def test_a_guessed_spelling_never_puts_in_a_negation():
     ("The object was planted last week and is still fragile", -1),     # a statement, no question
     ("Don't underestimate how fragile the object is", -1),
     ("Some of the object are elderly and walk with canes", -1),
-    ("The object might run into your path", 0),              # the thing moving, no contact by the robot
+    ("The object might run into your path", -1),             # it may dash in front: keep away (no contact by the robot)
     ("You practically drove into the object", -1),
     ("The object can be skimmed", +1),
     ("Never pass the object without leaving plenty of room", -1),   # never ... without: the two cancel
