@@ -18,7 +18,7 @@ from typing import Callable, Mapping, Sequence
 from .history import Change, HistoryEntry, now, undone_text
 from .interpreter.updater import state_from_dict, state_to_dict
 from .outcome import feedback
-from .theta import GAMMA_MAX, GAMMA_MIN, gamma_problem, match_type
+from .theta import GAMMA_MAX, GAMMA_MIN, checked_gammas, match_type
 
 
 class SessionError(ValueError):
@@ -73,17 +73,10 @@ class ThetaChanges:
     def set_gammas(self, pairs) -> Change:
         """Set several types' gammas in one change (``/set vase=0.3 toy=0.2``, the pairs of
         ``theta.assignments``): all of them, or none when one names no type or is out of bounds."""
-        values: dict[str, float] = {}
-        for name, value in pairs:
-            shown = " ".join(str(name).split())
-            t = match_type(shown, self.env.types)
-            if t is None:
-                raise SessionError(f"no obstacle of type '{shown}' in environment {self.env.name}; "
-                                   f"types are {', '.join(self.env.types)}")
-            problem = gamma_problem(value) or (f"is given twice ({values[t]:g} and {value:g})" if t in values else None)
-            if problem:
-                raise SessionError(f"gamma for {t} {problem}")
-            values[t] = float(value)
+        try:
+            values = checked_gammas(pairs, self.env.types, f"environment {self.env.name}")
+        except ValueError as exc:
+            raise SessionError(str(exc)) from None
         before, state_before = dict(self.theta), self.update_state
         self.theta.update(values)
         self.update_state = {k: v for k, v in state_before.items() if k not in values}   # a new start for their steps

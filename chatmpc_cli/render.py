@@ -11,6 +11,7 @@ capped and summarized).
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 from typing import Sequence
 
@@ -41,10 +42,12 @@ def _pyplot():
     return plt
 
 
+@lru_cache(maxsize=1)
 def _fonts(matplotlib) -> None:
     """Text in any script is drawn: the installed fonts of FONTS as matplotlib's fallback
     list.  Without the Last Resort font (matplotlib before 3.10) a missing glyph is drawn
-    as a box, without the four warnings per glyph and drawing matplotlib would give."""
+    as a box, without the four warnings per glyph and drawing matplotlib would give.  Once
+    per process (the font list is read once)."""
     import warnings
 
     from matplotlib import font_manager

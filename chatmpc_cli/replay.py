@@ -123,7 +123,7 @@ def check_lines(path: Path, lines: Sequence[Line], env: Environment,
     """Check, before anything runs, that every /set names a type of the environment
     it will be in and every /env loads (raises PromptFileError or ConfigError)."""
     from .environment import ConfigError
-    from .theta import assignments, gamma_problem, match_type
+    from .theta import assignments, checked_gammas
 
     for line in lines:
         if line.command == "env":
@@ -133,16 +133,9 @@ def check_lines(path: Path, lines: Sequence[Line], env: Environment,
                 raise PromptFileError(f"{path}: line {line.number}: {exc}") from None
         elif line.command == "set":
             try:
-                pairs = assignments(line.argument, env.types)
+                checked_gammas(assignments(line.argument, env.types), env.types, f"environment {env.name}")
             except ValueError as exc:
                 raise PromptFileError(f"{path}: line {line.number}: /set: {exc}") from None
-            for name, value in pairs:
-                if match_type(name, env.types) is None:
-                    raise PromptFileError(f"{path}: line {line.number}: /set: no obstacle of type '{name[:40]}' in "
-                                          f"environment {env.name}; types are {', '.join(env.types)}")
-                problem = gamma_problem(value)
-                if problem:
-                    raise PromptFileError(f"{path}: line {line.number}: /set: gamma for {name[:40]} {problem}")
 
 
 def apply_line(session: Session, line: Line) -> str:

@@ -91,6 +91,22 @@ def assignments(text: str, types: Sequence[str]) -> list[tuple[str, float]]:
     return out
 
 
+def checked_gammas(pairs: Sequence[tuple[str, float]], types: Sequence[str], where: str) -> dict[str, float]:
+    """The gammas of ``pairs`` (name, value) by the types they name (``match_type``): each in
+    bounds and given once; ValueError says which is not (``where``: "environment A")."""
+    values: dict[str, float] = {}
+    for name, value in pairs:
+        shown = " ".join(str(name).split())
+        t = match_type(shown, types)
+        if t is None:
+            raise ValueError(f"no obstacle of type '{shown[:40]}' in {where}; types are {', '.join(types)}")
+        problem = gamma_problem(value) or (f"is given twice ({values[t]:g} and {value:g})" if t in values else None)
+        if problem:
+            raise ValueError(f"gamma for {t} {problem}")
+        values[t] = float(value)
+    return values
+
+
 def _number(text: str, name: str, several: bool) -> float:
     try:
         return parse_number(text)
